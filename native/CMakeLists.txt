@@ -1,0 +1,43 @@
+# The C++ library: no Python, no Blender.
+add_library(meshmorph_core STATIC
+  src/detail/openmesh_mesh.cpp
+  src/io/read_mesh.cpp
+  src/io/write_mesh.cpp
+  src/validate/validate_mesh.cpp
+  src/validate/report_json.cpp
+  src/normalize/normalize.cpp
+  src/simplify/simplify.cpp
+)
+target_include_directories(meshmorph_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(meshmorph_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE OpenMeshCore OpenMeshTools)
+# -Wno-maybe-uninitialized: OpenMesh's PropertyT::push_back() appends a default-constructed VectorT,
+# whose coordinates are left uninitialized on purpose; GCC 12 flags it, after inlining, in every
+# source that adds a vertex, and a pragma cannot reach that location.
+target_compile_options(meshmorph_core PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+# OpenMesh's headers are not warning-clean under -Wextra; they are third-party, so treat them as system.
+get_target_property(_om_includes OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
+if(_om_includes)
+  target_include_directories(meshmorph_core SYSTEM PRIVATE ${_om_includes})
+endif()
+target_compile_definitions(meshmorph_core PRIVATE _USE_MATH_DEFINES)
+
+# The command-line program.
+add_executable(meshmorph
+  cli/main.cpp
+  cli/arguments.cpp
+  cli/command_info.cpp
+  cli/command_simplify.cpp
+)
+target_include_directories(meshmorph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(meshmorph PRIVATE meshmorph_core)
+target_compile_options(meshmorph PRIVATE -Wall -Wextra)
+
+if(MESHMORPH_PYTHON)
+  add_subdirectory(python)
+endif()
+
+if(MESHMORPH_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,53 @@
+// meshmorph: the command-line face of the library. Every failure is one line on stderr naming the file
+// and the problem, with an exit status below 128; no exception escapes main.
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "arguments.h"
+#include "commands.h"
+#include "meshmorph/error.h"
+
+namespace {
+
+constexpr const char* kUsageText =
+    "usage: meshmorph COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  info MESH [--json]\n"
+    "      validate a mesh and print what was measured (topology: sphere, disk or unsupported)\n"
+    "  simplify MESH --vertices N --out OUT [--keep i,j,k] [--collapses LOG.json] [--json]\n"
+    "      simplify by edge collapses to N vertices, keeping topology and the listed vertices\n"
+    "\n"
+    "Meshes: .off, .obj, .ply, .stl. Exit status: 0 ok, 2 usage, 3 unreadable file, 4 unsupported mesh.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace meshmorph::cli;
+  const std::vector<std::string> words(argv + (argc > 1 ? 2 : 1), argv + argc);
+  const std::string command = argc > 1 ? argv[1] : "";
+  try {
+    if (command == "info") return run_info(words);
+    if (command == "simplify") return run_simplify(words);
+    if (command == "--help" || command == "-h" || command == "help") {
+      std::cout << kUsageText;
+      return kOk;
+    }
+    throw UsageError(command.empty() ? "no command given" : "unknown command '" + command + "'");
+  } catch (const UsageError& e) {
+    std::cerr << "meshmorph: " << e.what() << "\n\n" << kUsageText;
+    return kUsage;
+  } catch (const meshmorph::IoError& e) {
+    std::cerr << "meshmorph: " << e.what() << '\n';
+    return kIoError;
+  } catch (const meshmorph::InvalidMeshError& e) {
+    std::cerr << "meshmorph: " << e.what() << '\n';
+    return kInvalidMesh;
+  } catch (const std::exception& e) {
+    std::cerr << "meshmorph: internal error: " << e.what() << '\n';
+    return kInternalError;
+  }
+}

@@ -1,0 +1,170 @@
+#include "meshmorph/io/read_mesh.h"
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "io/quiet_openmesh.h"
+#include "io/raw_importer.h"
+#include "meshmorph/error.h"
+
+namespace meshmorph {
+namespace {
+
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// OFF text without '#' comments and blank lines, and with face lines cut after their corner indices.
+// CGAL's data writes comments before the header and between sections, and face colours as floats;
+// OpenMesh's OFF reader accepts neither, but it still does the parsing of what is left.
+std::string normalized_off_text(const std::string& path) {
+  std::ifstream in(path);
+  std::string text, line;
+  long line_number = 0, vertices = -1;
+  while (std::getline(in, line)) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    std::vector<std::string> tokens;
+    for (std::string w; words >> w;) tokens.push_back(w);
+    if (tokens.empty()) continue;
+    if (line_number == 0 && tokens.size() >= 3 && tokens[0].find("OFF") != std::string::npos) {
+      vertices = std::atol(tokens[1].c_str());  // header and counts on one line
+      ++line_number;
+    } else if (line_number == 1 && vertices < 0) {
+      vertices = std::atol(tokens[0].c_str());
+    } else if (vertices >= 0 && line_number > vertices + 1) {
+      const std::size_t corners = static_cast<std::size_t>(std::max(0L, std::atol(tokens[0].c_str())));
+      if (tokens.size() > corners + 1) tokens.resize(corners + 1);
+    }
+    ++line_number;
+    for (std::size_t k = 0; k < tokens.size(); ++k) text += (k ? " " : "") + tokens[k];
+    text += '\n';
+  }
+  return text;
+}
+
+bool is_binary_off(const std::string& path) {
+  std::ifstream in(path);
+  std::string first, second;
+  in >> first >> second;
+  return first.find("OFF") != std::string::npos && second == "BINARY";
+}
+
+struct OffCounts {
+  long vertices = 0;
+  long faces = 0;
+};
+
+// The counts an ASCII OFF header declares; nullopt where the header is not the plain kind. OpenMesh's
+// reader stops quietly at the end of a truncated file, so the counts are how truncation is noticed.
+std::optional<OffCounts> declared_off_counts(const std::string& text) {
+  std::istringstream in(text);
+  std::string keyword;
+  OffCounts counts;
+  if (!(in >> keyword) || keyword.find("OFF") == std::string::npos) return std::nullopt;
+  if (keyword.find('n') != std::string::npos || keyword.find('4') != std::string::npos) return std::nullopt;
+  if (!(in >> counts.vertices >> counts.faces)) return std::nullopt;
+  return counts;
+}
+
+}  // namespace
+
+namespace {
+ReadMeshResult read_mesh_unnamed(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  MESHMORPH_REQUIRE(fs::exists(path, ec), IoError, "no such file");
+  MESHMORPH_REQUIRE(fs::is_regular_file(path, ec), IoError, "not a regular file");
+  MESHMORPH_REQUIRE(std::ifstream(path).good(), IoError, "cannot open the file for reading");
+  MESHMORPH_REQUIRE(fs::file_size(path, ec) > 0, IoError, "the file is empty");
+
+  const std::string ext = lowercase_extension(path);
+  MESHMORPH_REQUIRE(ext == "off" || ext == "obj" || ext == "ply" || ext == "stl", IoError, "unknown mesh format '.",
+                    ext, "' (meshmorph reads .off, .obj, .ply and .stl)");
+
+  detail::RawImporter importer;
+  OpenMesh::IO::Options options;
+  const bool plain_off = ext == "off" && !is_binary_off(path);
+  const std::string off_text = plain_off ? normalized_off_text(path) : std::string();
+  bool ok = false;
+  {
+    detail::QuietOpenMesh quiet;
+    if (plain_off) {
+      std::istringstream in(off_text);
+      ok = OpenMesh::IO::IOManager().read(in, "off", importer, options);
+    } else {
+      ok = OpenMesh::IO::IOManager().read(path, importer, options);
+    }
+  }
+  MESHMORPH_REQUIRE(ok, IoError, "cannot be read as ", ext, " (the file is malformed or truncated)");
+
+  if (plain_off) {
+    if (const auto declared = declared_off_counts(off_text)) {
+      MESHMORPH_REQUIRE(declared->vertices == static_cast<long>(importer.points.size()) &&
+                            declared->faces == static_cast<long>(importer.polygons.size()),
+                        IoError, "the file is truncated or malformed: its header declares ", declared->vertices,
+                        " vertices and ", declared->faces, " faces, but ", importer.points.size(), " vertices and ",
+                        importer.polygons.size(), " faces could be read");
+    }
+  }
+
+  ReadMeshResult result;
+  auto& mesh = result.mesh;
+  mesh.V.resize(static_cast<Eigen::Index>(importer.points.size()), 3);
+  for (std::size_t i = 0; i < importer.points.size(); ++i) {
+    const auto& p = importer.points[i];
+    mesh.V.row(static_cast<Eigen::Index>(i)) << p[0], p[1], p[2];
+  }
+
+  std::vector<int> corners;
+  std::size_t polygons_dropped = 0;
+  for (const auto& polygon : importer.polygons) {
+    if (polygon.size() < 3) {
+      ++polygons_dropped;
+      continue;
+    }
+    if (polygon.size() > 3) ++result.polygons_triangulated;
+    // A fan from the first corner; validation flags any triangle this leaves degenerate.
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
+      corners.insert(corners.end(), {polygon[0], polygon[k], polygon[k + 1]});
+    }
+  }
+  mesh.F = Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+
+  if (result.polygons_triangulated > 0) {
+    result.notes.push_back(detail::concat(result.polygons_triangulated, result.polygons_triangulated == 1 ? " polygon" : " polygons",
+                                          " with more than three corners were split into triangles"));
+  }
+  if (polygons_dropped > 0) {
+    result.notes.push_back(detail::concat(polygons_dropped, polygons_dropped == 1 ? " face" : " faces",
+                                          " with fewer than three corners were ignored"));
+  }
+  return result;
+}
+
+}  // namespace
+
+ReadMeshResult read_mesh(const std::string& path) {
+  // Every message names the file, so a user of the CLI or of Blender sees which input failed.
+  try {
+    return read_mesh_unnamed(path);
+  } catch (const IoError& e) {
+    throw IoError(path + ": " + e.what());
+  } catch (const InvalidMeshError& e) {
+    throw InvalidMeshError(path + ": " + e.what());
+  }
+}
+
+}  // namespace meshmorph
