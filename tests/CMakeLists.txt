@@ -1,1 +1,27 @@
+# Every test runs through ctest: the GoogleTest suite, pytest on the Python module, and the tests
+# inside a real Blender.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# C++ unit and integration tests (one file per header under test).
+include(${CMAKE_CURRENT_SOURCE_DIR}/cpp_tests.cmake)
+
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(MESHMORPH_PYTHON AND SYSTEM_PYTHON3)
+  add_test(NAME pytest
+    COMMAND ${SYSTEM_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(pytest PROPERTIES ENVIRONMENT
+    "MESHMORPH_DATA_DIR=${MESHMORPH_DATA_DIR};MESHMORPH_CLI=$<TARGET_FILE:meshmorph>;PYTHONPATH=${PROJECT_SOURCE_DIR}/addon")
+endif()
+
+find_program(BLENDER blender)
+if(MESHMORPH_PYTHON AND BLENDER)
+  file(GLOB blender_tests ${PROJECT_SOURCE_DIR}/blender_tests/test_*.py)
+  foreach(script ${blender_tests})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME blender_${name}
+      COMMAND ${BLENDER} -b --factory-startup --python-exit-code 1 --python ${script})
+    set_tests_properties(blender_${name} PROPERTIES ENVIRONMENT
+      "MESHMORPH_DATA_DIR=${MESHMORPH_DATA_DIR};MESHMORPH_ADDON_DIR=${PROJECT_SOURCE_DIR}/addon")
+  endforeach()
+endif()
