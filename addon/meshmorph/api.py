@@ -1,0 +1,109 @@
+"""meshmorph's Python interface: numpy arrays in, numpy arrays and dicts out.
+
+Importable with plain python3 (no bpy). Shapes and dtypes are checked here, so that a wrong array
+raises ValueError before any native work; errors of the library arrive as the exception classes
+below, with the library's messages.
+"""
+
+from dataclasses import dataclass
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+
+from . import _meshmorph as _native
+
+Error = _native.Error
+MeshIOError = _native.MeshIOError
+InvalidMeshError = _native.InvalidMeshError
+CancelledError = _native.CancelledError
+Normalization = _native.Normalization
+
+Progress = Callable[[float], Optional[bool]]
+
+
+@dataclass
+class Mesh:
+    vertices: np.ndarray  # (N, 3) float64
+    faces: np.ndarray  # (M, 3) int32
+    notes: list  # what reading changed (triangulated polygons)
+
+
+@dataclass
+class Simplified:
+    vertices: np.ndarray  # (n, 3) float64, at their input positions
+    faces: np.ndarray  # (m, 3) int32 into vertices
+    original_index: np.ndarray  # (n,) input index of each simplified vertex
+    collapses: np.ndarray  # (N - n, 4) int32: removed, kept, left, right (-1 on the boundary)
+    input_vertices: int
+    reached_target: bool
+
+
+def as_vertices(vertices, name="vertices") -> np.ndarray:
+    array = np.asarray(vertices)
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"{name} must be an (N, 3) array, not shape {array.shape}")
+    if not np.issubdtype(array.dtype, np.number):
+        raise ValueError(f"{name} must be numeric, not {array.dtype}")
+    return np.ascontiguousarray(array, dtype=np.float64)
+
+
+def as_faces(faces, name="faces") -> np.ndarray:
+    array = np.asarray(faces)
+    if array.ndim != 2 or array.shape[1] != 3:
+        raise ValueError(f"{name} must be an (M, 3) array of triangles, not shape {array.shape}")
+    if array.size and not np.issubdtype(array.dtype, np.integer):
+        raise ValueError(f"{name} must hold integer vertex indices, not {array.dtype}")
+    if array.size and (array.max() > np.iinfo(np.int32).max or array.min() < np.iinfo(np.int32).min):
+        raise ValueError(f"{name} holds indices beyond the 32-bit range")
+    return np.ascontiguousarray(array, dtype=np.int32)
+
+
+def read_mesh(path) -> Mesh:
+    """Reads an OFF, OBJ, PLY or STL file; polygons are triangulated (said in notes)."""
+    vertices, faces, notes = _native.read_mesh(str(path))
+    return Mesh(vertices, faces, list(notes))
+
+
+def write_mesh(path, vertices, faces) -> None:
+    """Writes a triangle mesh; the format follows the extension."""
+    _native.write_mesh(str(path), as_vertices(vertices), as_faces(faces))
+
+
+def info(vertices, faces) -> dict:
+    """Validates a mesh: the dict of `meshmorph info --json` (topology 'sphere', 'disk' or
+    'unsupported' with 'reasons')."""
+    return _native.validate_mesh(as_vertices(vertices), as_faces(faces))
+
+
+def require_supported(report: dict, name: str) -> None:
+    """Raises InvalidMeshError naming `name` when a report from info() is unsupported."""
+    if report["topology"] == "unsupported":
+        raise InvalidMeshError(f"{name}: unsupported mesh: " + "; ".join(report["reasons"]))
+
+
+def normalize(vertices) -> Normalization:
+    """PCA normalization: principal frame, centred, inside the unit sphere; apply() and invert()."""
+    return _native.compute_normalization(as_vertices(vertices))
+
+
+def simplify(vertices, faces, target_vertices: int, keep: Sequence[int] = (),
+             max_normal_deviation_degrees: float = 90.0, progress: Optional[Progress] = None) -> Simplified:
+    """Quadric simplification by edge collapses that keeps the topology and the `keep` vertices.
+
+    progress(fraction) is called now and then from the worker; returning False cancels
+    (CancelledError). The GIL is released while the native code runs.
+    """
+    if int(target_vertices) < 4:
+        raise ValueError("target_vertices must be at least 4")
+    keep = [int(k) for k in keep]
+    result = _native.simplify(as_vertices(vertices), as_faces(faces), int(target_vertices), keep,
+                              float(max_normal_deviation_degrees), progress)
+    return Simplified(result["vertices"], result["faces"], np.asarray(result["original_index"], dtype=np.int32),
+                      result["collapses"], int(result["input_vertices"]), bool(result["reached_target"]))
+
+
+def replay_vertex_splits(simplified: Simplified, count: int = -1) -> np.ndarray:
+    """Faces after undoing the newest `count` collapses (all by default), in input vertex indices."""
+    return _native.replay_vertex_splits(as_faces(simplified.faces), simplified.original_index.tolist(),
+                                        np.ascontiguousarray(simplified.collapses, dtype=np.int32),
+                                        simplified.input_vertices, int(count))
