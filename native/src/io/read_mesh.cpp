@@ -28,9 +28,19 @@ std::string lowercase_extension(const std::string& path) {
 // OFF text without '#' comments and blank lines, and with face lines cut after their corner indices.
 // CGAL's data writes comments before the header and between sections, and face colours as floats;
 // OpenMesh's OFF reader accepts neither, but it still does the parsing of what is left.
-std::string normalized_off_text(const std::string& path) {
+struct OffText {
+  std::string text;
+  long declared_vertices = -1;
+  long declared_faces = -1;
+  long face_lines = 0;        // lines after the vertex block
+  bool short_face = false;    // a face line with fewer indices than it announces
+};
+
+OffText normalized_off_text(const std::string& path) {
   std::ifstream in(path);
-  std::string text, line;
+  OffText off;
+  std::string& text = off.text;
+  std::string line;
   long line_number = 0, vertices = -1;
   while (std::getline(in, line)) {
     const auto hash = line.find('#');
@@ -41,18 +51,23 @@ std::string normalized_off_text(const std::string& path) {
     if (tokens.empty()) continue;
     if (line_number == 0 && tokens.size() >= 3 && tokens[0].find("OFF") != std::string::npos) {
       vertices = std::atol(tokens[1].c_str());  // header and counts on one line
+      off.declared_faces = std::atol(tokens[2].c_str());
       ++line_number;
     } else if (line_number == 1 && vertices < 0) {
       vertices = std::atol(tokens[0].c_str());
+      if (tokens.size() > 1) off.declared_faces = std::atol(tokens[1].c_str());
     } else if (vertices >= 0 && line_number > vertices + 1) {
       const std::size_t corners = static_cast<std::size_t>(std::max(0L, std::atol(tokens[0].c_str())));
       if (tokens.size() > corners + 1) tokens.resize(corners + 1);
+      if (tokens.size() < corners + 1) off.short_face = true;
+      ++off.face_lines;
     }
     ++line_number;
     for (std::size_t k = 0; k < tokens.size(); ++k) text += (k ? " " : "") + tokens[k];
     text += '\n';
   }
-  return text;
+  off.declared_vertices = vertices;
+  return off;
 }
 
 bool is_binary_off(const std::string& path) {
@@ -60,23 +75,6 @@ bool is_binary_off(const std::string& path) {
   std::string first, second;
   in >> first >> second;
   return first.find("OFF") != std::string::npos && second == "BINARY";
-}
-
-struct OffCounts {
-  long vertices = 0;
-  long faces = 0;
-};
-
-// The counts an ASCII OFF header declares; nullopt where the header is not the plain kind. OpenMesh's
-// reader stops quietly at the end of a truncated file, so the counts are how truncation is noticed.
-std::optional<OffCounts> declared_off_counts(const std::string& text) {
-  std::istringstream in(text);
-  std::string keyword;
-  OffCounts counts;
-  if (!(in >> keyword) || keyword.find("OFF") == std::string::npos) return std::nullopt;
-  if (keyword.find('n') != std::string::npos || keyword.find('4') != std::string::npos) return std::nullopt;
-  if (!(in >> counts.vertices >> counts.faces)) return std::nullopt;
-  return counts;
 }
 
 }  // namespace
@@ -97,12 +95,12 @@ ReadMeshResult read_mesh_unnamed(const std::string& path) {
   detail::RawImporter importer;
   OpenMesh::IO::Options options;
   const bool plain_off = ext == "off" && !is_binary_off(path);
-  const std::string off_text = plain_off ? normalized_off_text(path) : std::string();
+  const OffText off = plain_off ? normalized_off_text(path) : OffText();
   bool ok = false;
   {
     detail::QuietOpenMesh quiet;
     if (plain_off) {
-      std::istringstream in(off_text);
+      std::istringstream in(off.text);
       ok = OpenMesh::IO::IOManager().read(in, "off", importer, options);
     } else {
       ok = OpenMesh::IO::IOManager().read(path, importer, options);
@@ -110,14 +108,14 @@ ReadMeshResult read_mesh_unnamed(const std::string& path) {
   }
   MESHMORPH_REQUIRE(ok, IoError, "cannot be read as ", ext, " (the file is malformed or truncated)");
 
-  if (plain_off) {
-    if (const auto declared = declared_off_counts(off_text)) {
-      MESHMORPH_REQUIRE(declared->vertices == static_cast<long>(importer.points.size()) &&
-                            declared->faces == static_cast<long>(importer.polygons.size()),
-                        IoError, "the file is truncated or malformed: its header declares ", declared->vertices,
-                        " vertices and ", declared->faces, " faces, but ", importer.points.size(), " vertices and ",
-                        importer.polygons.size(), " faces could be read");
-    }
+  // OpenMesh's OFF reader does not stop at the end of a truncated file (it repeats the last values),
+  // so the declared counts are checked against the lines that are really there.
+  if (plain_off && off.declared_faces >= 0) {
+    const bool complete = !off.short_face && off.face_lines >= off.declared_faces &&
+                          importer.points.size() == static_cast<std::size_t>(off.declared_vertices);
+    MESHMORPH_REQUIRE(complete, IoError, "the file is truncated or malformed: its header declares ",
+                      off.declared_vertices, " vertices and ", off.declared_faces, " faces, but only ",
+                      std::min(off.face_lines, off.declared_faces), " complete face lines follow the vertices");
   }
 
   ReadMeshResult result;
