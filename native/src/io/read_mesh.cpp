@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -34,7 +36,14 @@ struct OffText {
   long declared_faces = -1;
   long face_lines = 0;        // lines after the vertex block
   bool short_face = false;    // a face line with fewer indices than it announces
+  std::vector<std::size_t> non_finite_vertices;  // written as nan or inf, which iostreams cannot parse
 };
+
+bool is_non_finite_number(const std::string& token) {
+  char* end = nullptr;
+  const double value = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size() && !std::isfinite(value);
+}
 
 OffText normalized_off_text(const std::string& path) {
   std::ifstream in(path);
@@ -56,6 +65,14 @@ OffText normalized_off_text(const std::string& path) {
     } else if (line_number == 1 && vertices < 0) {
       vertices = std::atol(tokens[0].c_str());
       if (tokens.size() > 1) off.declared_faces = std::atol(tokens[1].c_str());
+    } else if (vertices >= 0 && line_number >= 2 && line_number <= vertices + 1) {
+      for (std::size_t k = 0; k < std::min<std::size_t>(tokens.size(), 3); ++k) {
+        if (is_non_finite_number(tokens[k])) {
+          tokens[k] = "0";  // restored as NaN after reading, so that validation can report it
+          if (off.non_finite_vertices.empty() || off.non_finite_vertices.back() != std::size_t(line_number - 2))
+            off.non_finite_vertices.push_back(static_cast<std::size_t>(line_number - 2));
+        }
+      }
     } else if (vertices >= 0 && line_number > vertices + 1) {
       const std::size_t corners = static_cast<std::size_t>(std::max(0L, std::atol(tokens[0].c_str())));
       if (tokens.size() > corners + 1) tokens.resize(corners + 1);
@@ -112,11 +129,15 @@ ReadMeshResult read_mesh_unnamed(const std::string& path) {
   // so the declared counts are checked against the lines that are really there.
   if (plain_off && off.declared_faces >= 0) {
     const bool complete = !off.short_face && off.face_lines >= off.declared_faces &&
-                          importer.points.size() == static_cast<std::size_t>(off.declared_vertices);
+                          importer.points.size() == static_cast<std::size_t>(off.declared_vertices) &&
+                          importer.polygons.size() == static_cast<std::size_t>(off.declared_faces);
     MESHMORPH_REQUIRE(complete, IoError, "the file is truncated or malformed: its header declares ",
                       off.declared_vertices, " vertices and ", off.declared_faces, " faces, but only ",
                       std::min(off.face_lines, off.declared_faces), " complete face lines follow the vertices");
   }
+
+  for (const std::size_t v : off.non_finite_vertices)
+    if (v < importer.points.size()) importer.points[v][0] = std::numeric_limits<double>::quiet_NaN();
 
   ReadMeshResult result;
   auto& mesh = result.mesh;
