@@ -184,8 +184,10 @@ def test_simplify_writes_a_mesh_of_the_same_topology(tmp_path, data_dir):
 
 
 def write(tmp_path, name, V, F):
+    """Writes OFF text directly, so that meshes OpenMesh's writer would refuse can be written too."""
     path = tmp_path / name
-    api.write_mesh(path, V, F)
+    path.write_text(f"OFF\n{len(V)} {len(F)} 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in V) +
+                    "".join(f"3 {a} {b} {c}\n" for a, b, c in F))
     return path
 
 
@@ -195,10 +197,18 @@ def test_errors_are_one_line_with_small_exit_codes(tmp_path):
     V, F = icosphere(2)
     nan = V.copy()
     nan[3, 2] = np.nan
-    nan_path = tmp_path / "nan.off"
-    nan_path.write_text(f"OFF\n{len(V)} {len(F)} 0\n" + "".join(f"{x} {y} {z}\n" for x, y, z in nan) +
-                        "".join(f"3 {a} {b} {c}\n" for a, b, c in F))
+    nan_path = write(tmp_path, "nan.off", nan, F)
+    flipped = F.copy()
+    flipped[0] = flipped[0, ::-1]
+    spike = np.vstack([V, [[0, 0, 3.0]]])
+    a, b = F[0, 0], F[0, 1]
     cases = [
+        (["info", write(tmp_path, "empty.off", np.zeros((0, 3)), np.zeros((0, 3), int))], 4, "no faces"),
+        (["info", write(tmp_path, "holes.off", V, F[2:-2])], 4, "2 boundary loops"),
+        (["info", write(tmp_path, "pair.off", np.vstack([V, V + 3]), np.vstack([F, F + len(V)]))], 4,
+         "2 separate pieces"),
+        (["info", write(tmp_path, "fin.off", spike, np.vstack([F, [[a, b, len(V)]]]))], 4, "more than two faces"),
+        (["info", write(tmp_path, "flipped.off", V, flipped)], 4, "opposite orientation"),
         (["info", tmp_path / "missing.off"], 3, "missing.off: no such file"),
         (["info", garbage], 3, "garbage.off"),
         (["info", write(tmp_path, "torus.off", *torus())], 4, "genus 1"),
