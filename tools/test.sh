@@ -9,7 +9,7 @@ jobs=$(nproc)
 
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
-(cd build && ctest --output-on-failure -j"$jobs")
+(cd build && ctest --output-on-failure --no-tests=error -j"$jobs")
 
 # The benchmark must keep building and running; its figures come from the full run (native/bench).
 ./build/native/bench/meshmorph_bench_simplify --quick
@@ -18,5 +18,5 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHMORPH_SANITIZE=
   -DMESHMORPH_PYTHON=OFF -DMESHMORPH_BENCH=OFF
 cmake --build build-asan -j"$jobs"
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --output-on-failure -j"$jobs")
+  ctest --output-on-failure --no-tests=error -j"$jobs")
 echo "test.sh: all tests passed"
