@@ -7,6 +7,7 @@ add_library(meshmorph_core STATIC
   src/validate/report_json.cpp
   src/normalize/normalize.cpp
   src/simplify/simplify.cpp
+  src/parameterize/disk_map.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

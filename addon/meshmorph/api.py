@@ -107,3 +107,14 @@ def replay_vertex_splits(simplified: Simplified, count: int = -1) -> np.ndarray:
     return _native.replay_vertex_splits(as_faces(simplified.faces), simplified.original_index.tolist(),
                                         np.ascontiguousarray(simplified.collapses, dtype=np.int32),
                                         simplified.input_vertices, int(count))
+
+
+DISK_METHODS = ("elrp", "tutte", "mvc", "harmonic")
+
+
+def map_to_disk(vertices, faces, method: str = "elrp") -> dict:
+    """Maps a disk-like mesh onto the unit disk: {'uv': (N, 2), 'boundary': loop, 'flipped_faces',
+    'degenerate_faces'}. ELRP, Tutte and mean value never fold (convex combinations); harmonic can."""
+    if method not in DISK_METHODS:
+        raise ValueError(f"unknown disk map method {method!r}; choose one of {', '.join(DISK_METHODS)}")
+    return _native.map_to_disk(as_vertices(vertices), as_faces(faces), method)

@@ -1,0 +1,149 @@
+#include "meshmorph/parameterize/disk_map.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+#include <cmath>
+#include <map>
+#include <unordered_map>
+
+#include "meshmorph/error.h"
+#include "meshmorph/validate/validate_mesh.h"
+
+namespace meshmorph {
+namespace {
+
+// The boundary loop, following each boundary edge in the direction its face walks it.
+std::vector<int> boundary_loop(const FacesRef& F, std::size_t n) {
+  std::map<std::pair<int, int>, int> count;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      ++count[{std::min(a, b), std::max(a, b)}];
+    }
+  std::vector<int> next(n, -1);
+  int start = -1;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = F(f, k), b = F(f, (k + 1) % 3);
+      if (count[{std::min(a, b), std::max(a, b)}] == 1) {
+        next[a] = b;
+        if (start < 0) start = a;
+      }
+    }
+  std::vector<int> loop;
+  for (int v = start; v >= 0 && (loop.empty() || v != start); v = next[v]) loop.push_back(v);
+  return loop;
+}
+
+double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d u = a - apex, w = b - apex;
+  return std::atan2(u.cross(w).norm(), u.dot(w));
+}
+
+}  // namespace
+
+DiskMap map_to_disk(const VerticesRef& V, const FacesRef& F, DiskWeights weights) {
+  const MeshReport report = validate_mesh(V, F);
+  require_supported(report);
+  MESHMORPH_REQUIRE(report.topology == Topology::kDisk, InvalidMeshError,
+                    "a disk map needs a disk-like mesh (one boundary loop); this mesh has ", report.boundary_loops,
+                    " boundary loops");
+  const std::size_t n = static_cast<std::size_t>(V.rows());
+  auto p = [&](int i) -> Eigen::Vector3d { return V.row(i).transpose(); };
+
+  DiskMap map;
+  map.uv = MatrixX2d::Zero(static_cast<Eigen::Index>(n), 2);
+  map.boundary = boundary_loop(F, n);
+  std::vector<char> on_boundary(n, 0);
+  for (const int v : map.boundary) on_boundary[v] = 1;
+
+  // Chord-length boundary on the unit circle (IV.41-43).
+  double perimeter = 0;
+  std::vector<double> arc(map.boundary.size() + 1, 0.0);
+  for (std::size_t k = 0; k < map.boundary.size(); ++k) {
+    perimeter += (p(map.boundary[(k + 1) % map.boundary.size()]) - p(map.boundary[k])).norm();
+    arc[k + 1] = perimeter;
+  }
+  for (std::size_t k = 0; k < map.boundary.size(); ++k) {
+    const double alpha = 2 * M_PI * arc[k] / perimeter;
+    map.uv.row(map.boundary[k]) << std::cos(alpha), std::sin(alpha);
+  }
+
+  // Directed weights w_ij for interior i, accumulated face by face.
+  std::unordered_map<long long, double> w;
+  auto add = [&](int i, int j, double value) { w[static_cast<long long>(i) * static_cast<long long>(n) + j] += value; };
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const int i = F(f, k), j = F(f, (k + 1) % 3), l = F(f, (k + 2) % 3);
+      switch (weights) {
+        case DiskWeights::kElrp:  // an edge at an interior vertex is seen by two faces: half each
+          add(i, j, 0.5 * (p(i) - p(j)).norm());
+          add(j, i, 0.5 * (p(i) - p(j)).norm());
+          break;
+        case DiskWeights::kTutte:
+          add(i, j, 0.5);
+          add(j, i, 0.5);
+          break;
+        case DiskWeights::kHarmonic: {  // the angle at l faces edge ij
+          const double cot = 1.0 / std::tan(angle_at(p(l), p(i), p(j)));
+          add(i, j, 0.5 * cot);
+          add(j, i, 0.5 * cot);
+          break;
+        }
+        case DiskWeights::kMeanValue: {  // tan(half the angle at i) for both edges of i in this face
+          const double half_tan = std::tan(0.5 * angle_at(p(i), p(j), p(l)));
+          add(i, j, half_tan / (p(i) - p(j)).norm());
+          add(i, l, half_tan / (p(i) - p(l)).norm());
+          break;
+        }
+      }
+    }
+  }
+  std::vector<int> unknown(n, -1);
+  int m = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!on_boundary[v]) unknown[v] = m++;
+  if (m > 0) {
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
+    for (const auto& [key, value] : w) {
+      const int i = static_cast<int>(key / static_cast<long long>(n)), j = static_cast<int>(key % static_cast<long long>(n));
+      if (unknown[i] < 0) continue;
+      entries.emplace_back(unknown[i], unknown[i], value);
+      if (unknown[j] >= 0)
+        entries.emplace_back(unknown[i], unknown[j], -value);
+      else
+        rhs.row(unknown[i]) += value * map.uv.row(j);
+    }
+    Eigen::SparseMatrix<double> A(m, m);
+    A.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixXd x;
+    if (weights == DiskWeights::kMeanValue) {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(A);
+      MESHMORPH_REQUIRE(lu.info() == Eigen::Success, Error, "the mean value system could not be factorized");
+      x = lu.solve(rhs);
+    } else {
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+      MESHMORPH_REQUIRE(ldlt.info() == Eigen::Success, Error, "the disk map system could not be factorized");
+      x = ldlt.solve(rhs);
+    }
+    for (std::size_t v = 0; v < n; ++v)
+      if (unknown[v] >= 0) map.uv.row(static_cast<Eigen::Index>(v)) = x.row(unknown[v]);
+  }
+
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const Eigen::Vector2d a = map.uv.row(F(f, 0)), b = map.uv.row(F(f, 1)), c = map.uv.row(F(f, 2));
+    const Eigen::Vector2d e0 = b - a, e1 = c - a;
+    const double twice_area = e0.x() * e1.y() - e0.y() * e1.x();
+    const double scale = std::max({e0.squaredNorm(), e1.squaredNorm(), (c - b).squaredNorm()});
+    if (std::abs(twice_area) <= 1e-14 * scale)
+      ++map.degenerate_faces;
+    else if (twice_area < 0)
+      ++map.flipped_faces;
+  }
+  return map;
+}
+
+}  // namespace meshmorph
