@@ -8,6 +8,10 @@ add_library(meshmorph_core STATIC
   src/normalize/normalize.cpp
   src/simplify/simplify.cpp
   src/parameterize/disk_map.cpp
+  src/parameterize/sphere_validity.cpp
+  src/parameterize/curvature_flattening.cpp
+  src/parameterize/vertex_insertion.cpp
+  src/parameterize/sphere_map.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

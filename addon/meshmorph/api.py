@@ -118,3 +118,17 @@ def map_to_disk(vertices, faces, method: str = "elrp") -> dict:
     if method not in DISK_METHODS:
         raise ValueError(f"unknown disk map method {method!r}; choose one of {', '.join(DISK_METHODS)}")
     return _native.map_to_disk(as_vertices(vertices), as_faces(faces), method)
+
+
+SPHERE_METHODS = ("curvature", "alexa")
+
+
+def map_to_sphere(vertices, faces, method: str = "curvature", coarse_vertices: int = 1000,
+                  allow_folds: bool = False) -> dict:
+    """Maps a closed genus-0 mesh onto the unit sphere: {'S': (N, 3), 'valid', 'flipped_faces',
+    'degenerate_faces', 'total_signed_area', 'route', 'seconds', ...}. Raises Error when no valid map
+    is found, unless allow_folds (for comparing baselines)."""
+    if method not in SPHERE_METHODS:
+        raise ValueError(f"unknown sphere map method {method!r}; choose one of {', '.join(SPHERE_METHODS)}")
+    return _native.map_to_sphere(as_vertices(vertices), as_faces(faces), method, int(coarse_vertices),
+                                 bool(allow_folds))

@@ -4,6 +4,7 @@
 #include "bindings.h"
 #include "meshmorph/error.h"
 #include "meshmorph/parameterize/disk_map.h"
+#include "meshmorph/parameterize/sphere_map.h"
 
 namespace py = pybind11;
 
@@ -39,6 +40,42 @@ void bind_parameterize(py::module_& m) {
       },
       py::arg("V"), py::arg("F"), py::arg("method") = "elrp",
       "Convex-combination map of a disk-like mesh onto the unit disk (elrp, tutte, mvc, harmonic).");
+
+  m.def(
+      "map_to_sphere",
+      [](const VerticesRef& V, const FacesRef& F, const std::string& method, std::size_t coarse_vertices,
+         bool allow_folds) {
+        SphereMapOptions options;
+        if (method == "curvature")
+          options.method = SphereMethod::kCurvature;
+        else if (method == "alexa")
+          options.method = SphereMethod::kAlexa;
+        else
+          throw std::invalid_argument("unknown sphere map method '" + method + "' (curvature, alexa)");
+        options.coarse_vertices = coarse_vertices;
+        options.allow_folds = allow_folds;
+        SphereMap map;
+        {
+          py::gil_scoped_release release;
+          map = map_to_sphere(V, F, options);
+        }
+        py::dict out;
+        out["S"] = std::move(map.S);
+        out["flipped_faces"] = map.validity.flipped_faces;
+        out["degenerate_faces"] = map.validity.degenerate_faces;
+        out["total_signed_area"] = map.validity.total_signed_area;
+        out["valid"] = map.validity.valid();
+        out["route"] = map.route;
+        out["coarse_vertices"] = map.coarse_vertices;
+        out["flattening_rounds"] = map.flattening_rounds;
+        out["inserted_by_candidates"] = map.inserted_by_candidates;
+        out["inserted_by_bisector"] = map.inserted_by_bisector;
+        out["seconds"] = py::dict(py::arg("simplify") = map.seconds_simplify, py::arg("flatten") = map.seconds_flatten,
+                                  py::arg("insert") = map.seconds_insert);
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("method") = "curvature", py::arg("coarse_vertices") = 1000,
+      py::arg("allow_folds") = false, "Map of a closed genus-0 mesh onto the unit sphere (curvature, alexa).");
 }
 
 }  // namespace meshmorph::python

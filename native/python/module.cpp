@@ -13,7 +13,7 @@ PYBIND11_MODULE(_meshmorph, m) {
 
   // Registered base first: pybind11 tries the most recently registered translator first, so the
   // derived classes must come after it.
-  static py::exception<meshmorph::Error> error(m, "Error", PyExc_RuntimeError);
+  auto& error = py::register_exception<meshmorph::Error>(m, "Error", PyExc_RuntimeError);
   py::register_exception<meshmorph::IoError>(m, "MeshIOError", error.ptr());
   py::register_exception<meshmorph::InvalidMeshError>(m, "InvalidMeshError", error.ptr());
   py::register_exception<meshmorph::CancelledError>(m, "CancelledError", error.ptr());

@@ -1,0 +1,149 @@
+#include "parameterize/vertex_insertion.h"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <map>
+
+#include "meshmorph/error.h"
+#include "parameterize/spherical_triangle.h"
+
+namespace meshmorph::detail {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+Vec3 position(const OmMesh& mesh, int v) {
+  const auto& p = mesh.point(OpenMesh::VertexHandle(v));
+  return Vec3(p[0], p[1], p[2]);
+}
+
+// The faces around the new vertex as (a, b), so that each face reads (new, a, b) counter-clockwise.
+std::vector<std::array<int, 2>> ring_faces(const OmMesh& mesh, int v0) {
+  std::vector<std::array<int, 2>> out;
+  for (const auto f : mesh.vf_range(OpenMesh::VertexHandle(v0))) {
+    std::array<int, 3> corners{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) corners[k++] = v.idx();
+    const int at = corners[0] == v0 ? 0 : (corners[1] == v0 ? 1 : 2);
+    out.push_back({corners[(at + 1) % 3], corners[(at + 2) % 3]});
+  }
+  return out;
+}
+
+double smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
+  auto angle = [](const Vec3& apex, const Vec3& p, const Vec3& q) {
+    const Vec3 u = p - apex, w = q - apex;
+    return std::atan2(u.cross(w).norm(), u.dot(w));
+  };
+  return std::min({angle(c, a, b), angle(a, b, c), angle(b, c, a)});
+}
+
+// The smallest angle over the faces at c when every face is positively oriented, else -1.
+double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const std::vector<Vec3>& ring_points) {
+  double worst = M_PI;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Vec3& a = ring_points[2 * k];
+    const Vec3& b = ring_points[2 * k + 1];
+    if (classify_spherical_triangle(c, a, b) != TriangleSign::kPositive) return -1;
+    worst = std::min(worst, smallest_angle(c, a, b));
+  }
+  return worst;
+}
+
+// Inside the wedge of faces that moved from `kept` to the new vertex, along its angular bisector,
+// ever closer to `kept`: for a small enough step every face at the new vertex is positive.
+bool place_on_bisector(const Vec3& kept, int kept_index, const std::vector<std::array<int, 2>>& ring,
+                       const std::vector<Vec3>& ring_points, Vec3& out) {
+  std::map<int, int> successor;
+  std::map<int, Vec3> where;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    if (ring[k][0] == kept_index || ring[k][1] == kept_index) continue;
+    successor[ring[k][0]] = ring[k][1];
+    where[ring[k][0]] = ring_points[2 * k];
+    where[ring[k][1]] = ring_points[2 * k + 1];
+  }
+  if (successor.empty()) return false;
+  std::map<int, int> predecessor;
+  for (const auto& [a, b] : successor) predecessor[b] = a;
+  int start = successor.begin()->first;
+  for (const auto& [a, b] : successor)
+    if (!predecessor.count(a)) start = a;
+
+  const Vec3 normal = kept.normalized();
+  auto tangent = [&](const Vec3& p) { return (p - p.dot(normal) * normal).normalized(); };
+  const Vec3 first = tangent(where[start]);
+  double wedge = 0, reach = std::numeric_limits<double>::max();
+  for (int a = start; successor.count(a); a = successor[a]) {
+    const Vec3 u = tangent(where[a]), w = tangent(where[successor[a]]);
+    wedge += std::atan2(u.cross(w).dot(normal), u.dot(w));
+    reach = std::min(reach, (where[a] - kept).norm());
+  }
+  // Rodrigues' rotation of the first direction by half the wedge about the normal.
+  const double half = 0.5 * wedge;
+  const Vec3 direction = first * std::cos(half) + normal.cross(first) * std::sin(half);
+  for (double t = 0.25; t > 1e-15; t *= 0.5) {
+    const Vec3 c = (kept + t * reach * direction).normalized();
+    if (quality(c, ring, ring_points) >= 0) {
+      out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count) {
+  InsertionStats stats;
+  count = std::min(count, collapses.size());
+  constexpr int kLevels = 8;  // three rounds of 1-to-4 subdivision: 8 steps along each edge
+  std::vector<Vec3> ring_points;
+  for (std::size_t step = 0; step < count; ++step) {
+    const EdgeCollapse& c = collapses[collapses.size() - 1 - step];
+    auto handle = [](int v) { return v >= 0 ? OpenMesh::VertexHandle(v) : OpenMesh::VertexHandle(); };
+    mesh.vertex_split(handle(c.removed), handle(c.kept), handle(c.left), handle(c.right));
+
+    const auto ring = ring_faces(mesh, c.removed);
+    ring_points.clear();
+    for (const auto& [a, b] : ring) {
+      ring_points.push_back(position(mesh, a));
+      ring_points.push_back(position(mesh, b));
+    }
+    const Vec3 kept = position(mesh, c.kept);
+
+    // The thesis's candidates: subdivision points of the faces that moved from `kept` to the new
+    // vertex; the valid one with the largest smallest angle wins.
+    double best_quality = -1;
+    Vec3 best = kept;
+    for (std::size_t k = 0; k < ring.size(); ++k) {
+      if (ring[k][0] == c.kept || ring[k][1] == c.kept) continue;
+      const Vec3& a = ring_points[2 * k];
+      const Vec3& b = ring_points[2 * k + 1];
+      for (int i = 0; i <= kLevels; ++i)
+        for (int j = 0; i + j <= kLevels; ++j) {
+          const int l = kLevels - i - j;
+          if (i == kLevels || j == kLevels || l == kLevels) continue;  // the corners themselves
+          const Vec3 candidate = (i * kept + j * a + l * b).normalized();
+          const double q = quality(candidate, ring, ring_points);
+          if (q > best_quality) {
+            best_quality = q;
+            best = candidate;
+          }
+        }
+    }
+    if (best_quality > 0) {
+      ++stats.by_candidates;
+    } else {
+      MESHMORPH_REQUIRE(place_on_bisector(kept, c.kept, ring, ring_points, best), Error,
+                        "no fold-free position for vertex ", c.removed, " next to vertex ", c.kept,
+                        " on the sphere (vertex split ", step + 1, " of ", count, ")");
+      ++stats.by_bisector;
+    }
+    mesh.set_point(OpenMesh::VertexHandle(c.removed), OmMesh::Point(best.x(), best.y(), best.z()));
+  }
+  return stats;
+}
+
+}  // namespace meshmorph::detail
