@@ -12,6 +12,7 @@ add_library(meshmorph_core STATIC
   src/parameterize/curvature_flattening.cpp
   src/parameterize/vertex_insertion.cpp
   src/parameterize/sphere_map.cpp
+  src/parameterize/distortion.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -46,6 +46,22 @@ MatrixX3d alexa_relaxation(const MatrixX3d& Vn, const FacesRef& F, std::size_t s
   return S;
 }
 
+// Simplifies an already simplified mesh further and folds the result into one log in the input's
+// indices, as if the input had been simplified in one go.
+SimplifyResult continue_simplification(const SimplifyResult& fine, const SimplifyOptions& options) {
+  SimplifyResult coarser = simplify(fine.mesh.V, fine.mesh.F, options);
+  SimplifyResult out;
+  out.input_vertices = fine.input_vertices;
+  out.reached_target = coarser.reached_target;
+  out.mesh = std::move(coarser.mesh);
+  auto original = [&](int v) { return v >= 0 ? fine.original_index[v] : -1; };
+  out.collapses = fine.collapses;
+  for (const EdgeCollapse& c : coarser.collapses)
+    out.collapses.push_back({original(c.removed), original(c.kept), original(c.left), original(c.right)});
+  for (const int v : coarser.original_index) out.original_index.push_back(original(v));
+  return out;
+}
+
 }  // namespace
 
 SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMapOptions& options) {
@@ -84,7 +100,7 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
       start = Clock::now();
       coarse.target_vertices = 4;
       coarse.max_normal_deviation_degrees = 180.0;  // only topology limits the collapses here
-      simplified = simplify(Vn, F, coarse);
+      simplified = continue_simplification(simplified, coarse);
       map.seconds_simplify += since(start);
       MESHMORPH_REQUIRE(simplified.mesh.V.rows() == 4, Error, "no valid spherical map: flattening was not star-shaped "
                         "and the mesh could not be collapsed to a tetrahedron (stopped at ",

@@ -93,6 +93,30 @@ bool place_on_bisector(const Vec3& kept, int kept_index, const std::vector<std::
   return false;
 }
 
+// Moves a vertex toward the normalized mean of its neighbours, as far as its faces stay positive and
+// its smallest angle does not get worse. Repeated around each split, this keeps re-inserted vertices
+// from crowding the kept vertex, which would leave later splits no room.
+void relax_vertex(OmMesh& mesh, int u, std::vector<Vec3>& scratch) {
+  const auto ring = ring_faces(mesh, u);
+  scratch.clear();
+  Vec3 mean = Vec3::Zero();
+  for (const auto& [a, b] : ring) {
+    scratch.push_back(position(mesh, a));
+    scratch.push_back(position(mesh, b));
+    mean += scratch[scratch.size() - 2];
+  }
+  const Vec3 here = position(mesh, u);
+  const Vec3 target = mean.normalized();
+  const double current = quality(here, ring, scratch);
+  for (const double step : {1.0, 0.5, 0.25}) {
+    const Vec3 moved = (here + step * (target - here)).normalized();
+    if (quality(moved, ring, scratch) >= std::max(current, 0.0)) {
+      mesh.set_point(OpenMesh::VertexHandle(u), OmMesh::Point(moved.x(), moved.y(), moved.z()));
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count) {
@@ -142,6 +166,9 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
       ++stats.by_bisector;
     }
     mesh.set_point(OpenMesh::VertexHandle(c.removed), OmMesh::Point(best.x(), best.y(), best.z()));
+    for (int pass = 0; pass < 2; ++pass)
+      for (const int u : {c.removed, c.kept, c.left, c.right})
+        if (u >= 0) relax_vertex(mesh, u, ring_points);
   }
   return stats;
 }

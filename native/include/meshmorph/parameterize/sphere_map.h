@@ -17,7 +17,7 @@ struct SphereMapOptions {
   SphereMethod method = SphereMethod::kCurvature;
   std::size_t coarse_vertices = 1000;   // simplification target before flattening (the thesis used 500-1000)
   double iterations_per_vertex = 5.0;   // flattening iterations per round, per coarse vertex
-  int flattening_rounds = 40;           // rounds before the progressive route takes over
+  int flattening_rounds = 20;           // rounds before the progressive route takes over
   std::size_t alexa_iterations = 300;   // relaxation sweeps of the baseline
   bool allow_folds = false;             // return a folded map with its counts instead of throwing (baselines)
 };
