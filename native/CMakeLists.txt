@@ -13,6 +13,7 @@ add_library(meshmorph_core STATIC
   src/parameterize/vertex_insertion.cpp
   src/parameterize/sphere_map.cpp
   src/parameterize/distortion.cpp
+  src/parameterize/parameterize.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -35,6 +36,7 @@ add_executable(meshmorph
   cli/arguments.cpp
   cli/command_info.cpp
   cli/command_simplify.cpp
+  cli/command_param.cpp
 )
 target_include_directories(meshmorph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(meshmorph PRIVATE meshmorph_core)

@@ -110,6 +110,21 @@ def replay_vertex_splits(simplified: Simplified, count: int = -1) -> np.ndarray:
 
 
 DISK_METHODS = ("elrp", "tutte", "mvc", "harmonic")
+PARAM_METHODS = ("default", "elrp", "tutte", "mvc", "harmonic", "curvature", "alexa")
+
+
+def parameterize(vertices, faces, method: str = "default"):
+    """Maps a mesh onto its domain and measures the map, as `meshmorph param` does.
+
+    Returns (P, report): P is (N, 3), (u, v, 0) on the unit disk or points on the unit sphere, in the
+    input's vertex order; report holds method, domain, flips, distortion, seconds and, for spheres,
+    the route taken. 'default' is ELRP for disk-like meshes and curvature for closed ones. Baselines
+    that fold (harmonic, alexa) come back with report['valid'] False.
+    """
+    if method not in PARAM_METHODS:
+        raise ValueError(f"unknown parameterization method {method!r}; choose one of {', '.join(PARAM_METHODS)}")
+    return _native.parameterize(as_vertices(vertices), as_faces(faces), method)
+
 
 
 def map_to_disk(vertices, faces, method: str = "elrp") -> dict:

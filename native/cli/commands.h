@@ -13,9 +13,11 @@ enum ExitStatus : int {
   kUsage = 2,
   kIoError = 3,
   kInvalidMesh = 4,
+  kFolded = 5,  // a baseline parameterization folded; its output is written for comparison
 };
 
 int run_info(const std::vector<std::string>& words);
 int run_simplify(const std::vector<std::string>& words);
+int run_param(const std::vector<std::string>& words);
 
 }  // namespace meshmorph::cli

@@ -20,8 +20,11 @@ constexpr const char* kUsageText =
     "      validate a mesh and print what was measured (topology: sphere, disk or unsupported)\n"
     "  simplify MESH --vertices N --out OUT [--keep i,j,k] [--collapses LOG.json] [--json]\n"
     "      simplify by edge collapses to N vertices, keeping topology and the listed vertices\n"
+    "  param MESH [--method elrp|tutte|mvc|harmonic|curvature|alexa] --out OUT.obj [--report R.json] [--json]\n"
+    "      map onto the unit disk (u v 0) or sphere; default ELRP for disks, curvature for closed meshes\n"
     "\n"
-    "Meshes: .off, .obj, .ply, .stl. Exit status: 0 ok, 2 usage, 3 unreadable file, 4 unsupported mesh.\n";
+    "Meshes: .off, .obj, .ply, .stl. Exit status: 0 ok, 2 usage, 3 unreadable file, 4 unsupported mesh,\n"
+    "5 a baseline map folded (its output is still written).\n";
 
 }  // namespace
 
@@ -32,6 +35,7 @@ int main(int argc, char** argv) {
   try {
     if (command == "info") return run_info(words);
     if (command == "simplify") return run_simplify(words);
+    if (command == "param") return run_param(words);
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsageText;
       return kOk;

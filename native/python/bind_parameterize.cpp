@@ -4,6 +4,7 @@
 #include "bindings.h"
 #include "meshmorph/error.h"
 #include "meshmorph/parameterize/disk_map.h"
+#include "meshmorph/parameterize/parameterize.h"
 #include "meshmorph/parameterize/sphere_map.h"
 
 namespace py = pybind11;
@@ -22,6 +23,20 @@ DiskWeights disk_weights(const std::string& name) {
 }  // namespace
 
 void bind_parameterize(py::module_& m) {
+  m.def(
+      "parameterize",
+      [](const VerticesRef& V, const FacesRef& F, const std::string& method) {
+        const ParamMethod chosen = parse_param_method(method);
+        Parameterization result;
+        {
+          py::gil_scoped_release release;
+          result = parameterize(V, F, chosen);
+        }
+        return py::make_tuple(std::move(result.P), to_python(result.report));
+      },
+      py::arg("V"), py::arg("F"), py::arg("method") = "default",
+      "Maps onto the disk or sphere and measures the map; returns (P #Vx3, report dict).");
+
   m.def(
       "map_to_disk",
       [](const VerticesRef& V, const FacesRef& F, const std::string& method) {

@@ -56,3 +56,37 @@ def test_sphere_map_rejects_other_inputs():
         api.map_to_sphere(*torus())
     with pytest.raises(ValueError, match="unknown sphere map method"):
         api.map_to_sphere(*icosphere(1), method="conformal")
+
+
+def test_parameterize_chooses_the_domain_and_reports(data_dir):
+    mesh = api.read_mesh(data_dir / "mushroom.off")
+    P, report = api.parameterize(mesh.vertices, mesh.faces)
+    assert report["method"] == "elrp" and report["domain"] == "disk" and report["valid"]
+    assert np.all(P[:, 2] == 0) and np.linalg.norm(P[:, :2], axis=1).max() <= 1 + 1e-12
+    assert set(report["distortion"]) == {"D_A", "D_S", "D_L_squared"}
+    cow = api.read_mesh(data_dir / "cow.off")
+    S, report = api.parameterize(cow.vertices, cow.faces)
+    assert report["method"] == "curvature" and report["domain"] == "sphere" and report["valid"]
+    assert report["distortion"]["AD"] > 0 and report["distortion"]["SD"] > 0
+    assert independent_check(S, cow.faces)[0] == 0
+    with pytest.raises(api.InvalidMeshError, match="but this mesh is closed"):
+        api.parameterize(cow.vertices, cow.faces, "elrp")
+
+
+def test_cli_param_writes_the_map_in_input_order(tmp_path, data_dir):
+    import json
+    import os
+    import subprocess
+    cli = os.environ.get("MESHMORPH_CLI", "build/native/meshmorph")
+    out, report = tmp_path / "cow_sphere.obj", tmp_path / "r.json"
+    done = subprocess.run([cli, "param", data_dir / "cow.off", "--out", out, "--report", report],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    written = api.read_mesh(out)
+    cow = api.read_mesh(data_dir / "cow.off")
+    assert np.array_equal(written.faces, cow.faces)
+    assert np.allclose(np.linalg.norm(written.vertices, axis=1), 1.0)
+    assert json.loads(report.read_text())["flipped_faces"] == 0
+    folded = subprocess.run([cli, "param", data_dir / "three_peaks.off", "--method", "harmonic", "--out",
+                             tmp_path / "tp.obj"], capture_output=True, text=True)
+    assert folded.returncode == 5 and "folds" in folded.stderr

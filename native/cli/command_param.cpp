@@ -1,0 +1,59 @@
+// meshmorph param MESH [--method METHOD] --out OUT.obj [--report R.json] [--json]
+
+#include <fstream>
+#include <iostream>
+
+#include "arguments.h"
+#include "commands.h"
+#include "meshmorph/error.h"
+#include "meshmorph/io/read_mesh.h"
+#include "meshmorph/io/write_mesh.h"
+#include "meshmorph/parameterize/parameterize.h"
+
+namespace meshmorph::cli {
+
+int run_param(const std::vector<std::string>& words) {
+  const Arguments args = parse_arguments(words, {"json"}, {"method", "out", "report"});
+  if (args.positional.size() != 1) throw UsageError("param takes exactly one mesh file");
+  const std::string& path = args.positional[0];
+  const std::string& out_path = args.value("out");
+  ParamMethod method = ParamMethod::kDefault;
+  try {
+    if (args.has("method")) method = parse_param_method(args.value("method"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  const ReadMeshResult input = read_mesh(path);
+  Parameterization result;
+  try {
+    result = parameterize(input.mesh.V, input.mesh.F, method);
+  } catch (const Error& e) {
+    throw InvalidMeshError(path + ": " + e.what());
+  }
+  result.report["input"] = path;
+  result.report["notes"] = input.notes;
+  write_mesh(out_path, result.P, input.mesh.F);
+  if (args.has("report")) {
+    std::ofstream report(args.value("report"));
+    MESHMORPH_REQUIRE(report.good(), IoError, args.value("report"), ": cannot open the file for writing");
+    report << result.report.dump(2) << '\n';
+  }
+  if (args.has("json")) {
+    std::cout << result.report.dump(2) << '\n';
+  } else {
+    const auto& r = result.report;
+    std::cout << path << ": " << r["method"].get<std::string>() << " map onto the " << r["domain"].get<std::string>()
+              << ", " << r["flipped_faces"] << " flipped and " << r["degenerate_faces"] << " degenerate faces, "
+              << r["distortion"].dump() << ", " << r["seconds"].get<double>() << " s; wrote " << out_path << '\n';
+  }
+  if (!result.valid) {
+    std::cerr << "meshmorph: " << path << ": the " << to_string(method) << " map folds ("
+              << result.report["flipped_faces"] << " flipped, " << result.report["degenerate_faces"]
+              << " degenerate faces); written for comparison only\n";
+    return kFolded;
+  }
+  return kOk;
+}
+
+}  // namespace meshmorph::cli

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "meshmorph/types.h"
+
+namespace meshmorph {
+
+enum class ParamMethod {
+  kDefault,    // ELRP for disk-like meshes, curvature-driven for closed ones
+  kElrp,
+  kTutte,
+  kMeanValue,
+  kHarmonic,
+  kCurvature,
+  kAlexa,
+};
+
+// "elrp", "tutte", "mvc", "harmonic", "curvature", "alexa" or "default"; throws std::invalid_argument.
+ParamMethod parse_param_method(const std::string& name);
+const char* to_string(ParamMethod method);
+
+struct Parameterization {
+  MatrixX3d P;            // row i: input vertex i in the domain; (u, v, 0) for the disk, a unit vector for the sphere
+  bool valid = false;     // no flipped or degenerate face (and, on the sphere, covering it once)
+  nlohmann::json report;  // method, domain, counts, flips, distortion, seconds, route
+};
+
+// Parameterizes a sphere- or disk-like mesh with the chosen method and measures the result: the
+// one call behind `meshmorph param` and the Python interface. Baselines that can fold (harmonic,
+// alexa) return their folded maps with valid == false; the default methods never do.
+// @throws InvalidMeshError for unsupported meshes or a method of the other domain
+Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method = ParamMethod::kDefault);
+
+}  // namespace meshmorph
