@@ -59,8 +59,9 @@ void bind_parameterize(py::module_& m) {
   m.def(
       "map_to_sphere",
       [](const VerticesRef& V, const FacesRef& F, const std::string& method, std::size_t coarse_vertices,
-         bool allow_folds) {
+         bool allow_folds, int relaxation_sweeps) {
         SphereMapOptions options;
+        options.relaxation_sweeps = relaxation_sweeps;
         if (method == "curvature")
           options.method = SphereMethod::kCurvature;
         else if (method == "alexa")
@@ -90,7 +91,7 @@ void bind_parameterize(py::module_& m) {
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("method") = "curvature", py::arg("coarse_vertices") = 1000,
-      py::arg("allow_folds") = false, "Map of a closed genus-0 mesh onto the unit sphere (curvature, alexa).");
+      py::arg("allow_folds") = false, py::arg("relaxation_sweeps") = 0, "Map of a closed genus-0 mesh onto the unit sphere (curvature, alexa).");
 }
 
 }  // namespace meshmorph::python

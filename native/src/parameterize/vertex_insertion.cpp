@@ -173,4 +173,11 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
   return stats;
 }
 
+void relax_on_sphere(OmMesh& mesh, int sweeps) {
+  std::vector<Vec3> scratch;
+  for (int sweep = 0; sweep < sweeps; ++sweep)
+    for (const auto v : mesh.vertices())
+      if (!mesh.is_isolated(v)) relax_vertex(mesh, v.idx(), scratch);
+}
+
 }  // namespace meshmorph::detail

@@ -21,4 +21,8 @@ struct InsertionStats {
 // @throws Error when a vertex finds no valid position (the embedding would fold)
 InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count);
 
+// Sweeps of fold-free relaxation over every vertex: each moves toward the normalized mean of its
+// neighbours only as far as its faces stay positive and its smallest angle does not get worse.
+void relax_on_sphere(OmMesh& mesh, int sweeps);
+
 }  // namespace meshmorph::detail
