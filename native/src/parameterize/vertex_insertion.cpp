@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "meshmorph/error.h"
@@ -32,24 +33,25 @@ std::vector<std::array<int, 2>> ring_faces(const OmMesh& mesh, int v0) {
   return out;
 }
 
-double smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
-  auto angle = [](const Vec3& apex, const Vec3& p, const Vec3& q) {
-    const Vec3 u = p - apex, w = q - apex;
-    return std::atan2(u.cross(w).norm(), u.dot(w));
-  };
-  return std::min({angle(c, a, b), angle(a, b, c), angle(b, c, a)});
+// The cosine of the triangle's smallest angle, which lies opposite its shortest edge (law of
+// cosines); larger smallest angles mean smaller cosines, and no trigonometry is needed.
+double cos_smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
+  double x = (a - b).squaredNorm(), y = (b - c).squaredNorm(), z = (c - a).squaredNorm();
+  if (x > y) std::swap(x, y);
+  if (x > z) std::swap(x, z);  // x is now the shortest edge, squared
+  return (y + z - x) / (2.0 * std::sqrt(y * z));
 }
 
-// The smallest angle over the faces at c when every face is positively oriented, else -1.
+// Larger is better: minus the largest cos(smallest angle) over the faces at c when every face is
+// positively oriented; -infinity when one is not.
 double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const std::vector<Vec3>& ring_points) {
-  double worst = M_PI;
-  for (std::size_t k = 0; k < ring.size(); ++k) {
-    const Vec3& a = ring_points[2 * k];
-    const Vec3& b = ring_points[2 * k + 1];
-    if (classify_spherical_triangle(c, a, b) != TriangleSign::kPositive) return -1;
-    worst = std::min(worst, smallest_angle(c, a, b));
-  }
-  return worst;
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    if (classify_spherical_triangle(c, ring_points[2 * k], ring_points[2 * k + 1]) != TriangleSign::kPositive)
+      return -std::numeric_limits<double>::infinity();
+  double worst = -1.0;
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    worst = std::max(worst, cos_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]));
+  return -worst;
 }
 
 // Inside the wedge of faces that moved from `kept` to the new vertex, along its angular bisector,
@@ -85,7 +87,7 @@ bool place_on_bisector(const Vec3& kept, int kept_index, const std::vector<std::
   const Vec3 direction = first * std::cos(half) + normal.cross(first) * std::sin(half);
   for (double t = 0.25; t > 1e-15; t *= 0.5) {
     const Vec3 c = (kept + t * reach * direction).normalized();
-    if (quality(c, ring, ring_points) >= 0) {
+    if (quality(c, ring, ring_points) > -std::numeric_limits<double>::infinity()) {
       out = c;
       return true;
     }
@@ -110,7 +112,7 @@ void relax_vertex(OmMesh& mesh, int u, std::vector<Vec3>& scratch) {
   const double current = quality(here, ring, scratch);
   for (const double step : {1.0, 0.5, 0.25}) {
     const Vec3 moved = (here + step * (target - here)).normalized();
-    if (quality(moved, ring, scratch) >= std::max(current, 0.0)) {
+    if (quality(moved, ring, scratch) >= current) {
       mesh.set_point(OpenMesh::VertexHandle(u), OmMesh::Point(moved.x(), moved.y(), moved.z()));
       return;
     }
@@ -139,7 +141,8 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
 
     // The thesis's candidates: subdivision points of the faces that moved from `kept` to the new
     // vertex; the valid one with the largest smallest angle wins.
-    double best_quality = -1;
+    constexpr double kInvalid = -std::numeric_limits<double>::infinity();
+    double best_quality = kInvalid;
     Vec3 best = kept;
     for (std::size_t k = 0; k < ring.size(); ++k) {
       if (ring[k][0] == c.kept || ring[k][1] == c.kept) continue;
@@ -157,7 +160,7 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
           }
         }
     }
-    if (best_quality > 0) {
+    if (best_quality > kInvalid) {
       ++stats.by_candidates;
     } else {
       MESHMORPH_REQUIRE(place_on_bisector(kept, c.kept, ring, ring_points, best), Error,
