@@ -1,1 +1,16 @@
-# filled in by the C++ test suite
+# The GoogleTest suite of the C++ library: one source per public header under test, plus generated
+# meshes in tests/support. Tests that use the real libcgal-demo meshes read them from
+# MESHMORPH_DATA_DIR and fail (they do not skip) when the folder is missing.
+add_executable(meshmorph_tests
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_factory.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/read_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/write_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/validate/validate_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/normalize/normalize.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simplify/simplify.cpp
+)
+target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)
+target_compile_options(meshmorph_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}")
+gtest_discover_tests(meshmorph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
