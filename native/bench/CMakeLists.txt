@@ -1,15 +1,29 @@
+# What both benchmarks share (command line, timing, header lines, midpoint subdivision).
+add_library(meshmorph_bench_support STATIC bench_support.cpp)
+target_link_libraries(meshmorph_bench_support PUBLIC meshmorph_core)
+target_compile_options(meshmorph_bench_support PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_support PUBLIC
+  MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
+  MESHMORPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
 # meshmorph_bench_simplify: load, validate and simplify on the largest real meshes and on a ~100k-vertex
 # subdivided one, against a plain OpenMesh Decimater with the same modules (see README.md).
 add_executable(meshmorph_bench_simplify bench_simplify.cpp)
 # The baseline is built on the library's own OmMesh type, which lives in a private header.
 target_include_directories(meshmorph_bench_simplify PRIVATE ${PROJECT_SOURCE_DIR}/native/src)
-target_link_libraries(meshmorph_bench_simplify PRIVATE meshmorph_core OpenMeshCore OpenMeshTools)
+target_link_libraries(meshmorph_bench_simplify PRIVATE meshmorph_bench_support meshmorph_core OpenMeshCore OpenMeshTools)
 # -Wno-maybe-uninitialized: as for the library, OpenMesh's PropertyT::push_back() trips GCC 12.
 target_compile_options(meshmorph_bench_simplify PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
 get_target_property(_om_bench_includes OpenMeshCore INTERFACE_INCLUDE_DIRECTORIES)
 if(_om_bench_includes)
   target_include_directories(meshmorph_bench_simplify SYSTEM PRIVATE ${_om_bench_includes})
 endif()
-target_compile_definitions(meshmorph_bench_simplify PRIVATE _USE_MATH_DEFINES
-  MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
-  MESHMORPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(meshmorph_bench_simplify PRIVATE _USE_MATH_DEFINES)
+
+# meshmorph_bench_param: the planar methods on the disk meshes (Table IV.2 form), curvature against
+# Alexa on the sphere meshes (Table IV.5 form), and the speed targets against a Cholesky floor
+# (see README.md). Public headers only.
+add_executable(meshmorph_bench_param bench_param.cpp)
+target_link_libraries(meshmorph_bench_param PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_bench_param PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_param PRIVATE _USE_MATH_DEFINES)

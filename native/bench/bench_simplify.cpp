@@ -8,21 +8,16 @@
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
-#include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
+#include "bench_support.h"
 #include "detail/openmesh_mesh.h"
 #include "meshmorph/error.h"
 #include "meshmorph/io/read_mesh.h"
@@ -32,6 +27,10 @@
 namespace {
 
 using meshmorph::TriangleMesh;
+using meshmorph::bench::median;
+using meshmorph::bench::Options;
+using meshmorph::bench::seconds;
+using meshmorph::bench::subdivide_midpoints;
 
 constexpr std::size_t kTargetVertices = 1000;
 constexpr double kMaxNormalDeviationDegrees = 90.0;
@@ -42,97 +41,6 @@ const std::vector<std::string> kRealMeshes = {"bunny00", "armadillo", "diplodocu
 // Subdivided once: 26002 vertices -> 104002.
 const std::string kSubdivisionSource = "armadillo";
 const std::string kQuickMesh = "lion-head";
-
-struct Options {
-  std::string data_dir = MESHMORPH_DATA_DIR;
-  int repeat = 5;
-  bool quick = false;
-};
-
-[[noreturn]] void usage_error(const std::string& message) {
-  std::cerr << "meshmorph_bench_simplify: " << message << "\n"
-            << "usage: meshmorph_bench_simplify [DATA_DIR] [--repeat N] [--quick]\n";
-  std::exit(2);
-}
-
-Options parse_options(int argc, char** argv) {
-  Options options;
-  bool have_dir = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string word = argv[i];
-    if (word == "--quick") {
-      options.quick = true;
-    } else if (word == "--repeat") {
-      if (i + 1 >= argc) usage_error("--repeat needs a number");
-      char* end = nullptr;
-      const long n = std::strtol(argv[++i], &end, 10);
-      if (*end != '\0' || n < 1 || n > 1000) usage_error("--repeat must be a whole number from 1 to 1000");
-      options.repeat = static_cast<int>(n);
-    } else if (word == "--help" || word == "-h") {
-      std::cout << "usage: meshmorph_bench_simplify [DATA_DIR] [--repeat N] [--quick]\n"
-                << "  DATA_DIR   folder with the libcgal-demo *.off meshes (default " MESHMORPH_DATA_DIR ")\n"
-                << "  --repeat N repetitions per measurement; medians are reported (default 5)\n"
-                << "  --quick    smoke test: one small mesh, one repetition\n";
-      std::exit(0);
-    } else if (!word.empty() && word[0] == '-') {
-      usage_error("unknown option " + word);
-    } else if (!have_dir) {
-      options.data_dir = word;
-      have_dir = true;
-    } else {
-      usage_error("only one data folder may be given");
-    }
-  }
-  if (options.quick) options.repeat = 1;
-  return options;
-}
-
-template <typename Function>
-double seconds(Function&& function) {
-  const auto start = std::chrono::steady_clock::now();
-  function();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-// One round of 1-to-4 midpoint subdivision: a new vertex at the middle of every edge, each triangle
-// replaced by four with the same orientation. Topology is kept, so the result is as valid as the input.
-TriangleMesh subdivide_midpoints(const TriangleMesh& in) {
-  const auto n_vertices = in.V.rows();
-  const auto n_faces = in.F.rows();
-  std::unordered_map<std::uint64_t, int> midpoint;
-  midpoint.reserve(static_cast<std::size_t>(3 * n_faces / 2 + 16));
-  std::vector<double> new_points;  // xyz of the midpoints, in order of creation
-  auto middle = [&](int a, int b) {
-    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-    const auto [it, added] = midpoint.try_emplace(lo << 32 | hi, static_cast<int>(n_vertices + new_points.size() / 3));
-    if (added) {
-      for (int c = 0; c < 3; ++c) new_points.push_back(0.5 * (in.V(a, c) + in.V(b, c)));
-    }
-    return it->second;
-  };
-  TriangleMesh out;
-  out.F.resize(4 * n_faces, 3);
-  for (Eigen::Index f = 0; f < n_faces; ++f) {
-    const int a = in.F(f, 0), b = in.F(f, 1), c = in.F(f, 2);
-    const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
-    out.F.row(4 * f + 0) << a, ab, ca;
-    out.F.row(4 * f + 1) << ab, b, bc;
-    out.F.row(4 * f + 2) << ca, bc, c;
-    out.F.row(4 * f + 3) << ab, bc, ca;
-  }
-  out.V.resize(n_vertices + static_cast<Eigen::Index>(new_points.size() / 3), 3);
-  out.V.topRows(n_vertices) = in.V;
-  out.V.bottomRows(static_cast<Eigen::Index>(new_points.size() / 3)) =
-      Eigen::Map<const meshmorph::MatrixX3d>(new_points.data(), static_cast<Eigen::Index>(new_points.size() / 3), 3);
-  return out;
-}
 
 // A plain OpenMesh Decimater with the modules simplify() uses, on the same mesh type and from the same
 // arrays, without validation, recording or compaction into arrays. Returns the vertices left.
@@ -209,28 +117,8 @@ Row measure(const std::string& name, const std::string& path, const TriangleMesh
   return row;
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
-    }
-  }
-  return "unknown";
-}
-
 void print_header(const Options& options) {
-#ifdef NDEBUG
-  const char* asserts = "NDEBUG (assertions off)";
-#else
-  const char* asserts = "assertions ON (no NDEBUG): timings are about twice a Release build's";
-#endif
-  const char* build_type = MESHMORPH_BUILD_TYPE;
-  std::printf("machine: %ld cores online, CPU %s\n", sysconf(_SC_NPROCESSORS_ONLN), cpu_model().c_str());
-  std::printf("build:   CMAKE_BUILD_TYPE=%s, %s, compiler %s\n", *build_type ? build_type : "(none)", asserts,
-              __VERSION__);
+  meshmorph::bench::print_machine_and_build();
   std::printf("data:    %s\n", options.data_dir.c_str());
   std::printf("run:     target %zu vertices, median of %d repetition%s%s\n\n", kTargetVertices, options.repeat,
               options.repeat == 1 ? "" : "s", options.quick ? " (quick)" : "");
@@ -255,7 +143,8 @@ void print_row(const Row& row) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const Options options = parse_options(argc, argv);
+  const Options options =
+      meshmorph::bench::parse_options(argc, argv, {"meshmorph_bench_simplify", 5, "one small mesh"});
   try {
     print_header(options);
     auto path_of = [&](const std::string& name) { return options.data_dir + "/" + name + ".off"; };
