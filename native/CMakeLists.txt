@@ -3,6 +3,8 @@ add_library(meshmorph_core STATIC
   src/detail/openmesh_mesh.cpp
   src/io/read_mesh.cpp
   src/io/write_mesh.cpp
+  src/io/text_scan.cpp
+  src/io/mesh_format.cpp
   src/validate/validate_mesh.cpp
   src/validate/report_json.cpp
   src/normalize/normalize.cpp

@@ -8,6 +8,9 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/validate/validate_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/normalize/normalize.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simplify/simplify.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/disk_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/sphere_map.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/distortion.cpp
 )
 target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)

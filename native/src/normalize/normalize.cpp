@@ -42,7 +42,10 @@ Normalization compute_normalization(const VerticesRef& V) {
   n.center = V.colwise().mean().transpose();
   const MatrixX3d centred = V.rowwise() - n.center.transpose();
   const double radius = centred.rowwise().norm().maxCoeff();
-  MESHMORPH_REQUIRE(radius > 0, InvalidMeshError, "cannot normalize: all vertices are at one point");
+  // Relative to the coordinates' size: identical points leave only rounding noise in `centred`.
+  const double magnitude = V.cwiseAbs().maxCoeff();
+  MESHMORPH_REQUIRE(radius > 1e-12 * magnitude && radius > 0, InvalidMeshError,
+                    "cannot normalize: all vertices are at one point");
 
   const Eigen::Matrix3d covariance = (centred.transpose() * centred) / static_cast<double>(V.rows());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);

@@ -17,8 +17,10 @@ struct ReadMeshResult {
 
 // Reads an OFF, OBJ, PLY or STL file through OpenMesh's readers, keeping the file's vertex order and
 // every face as written (also faces a halfedge mesh would refuse, so that validation can see them).
-// Quads and n-gons are fan-triangulated.
-// @throws IoError when the file is missing, unreadable, of an unknown format, or truncated.
+// Coordinates of text files keep full double precision, and nan or inf coordinates arrive as
+// non-finite values for validation to report. Quads and n-gons are fan-triangulated.
+// @throws IoError naming the file when it is missing, empty, of an unknown format, not of the format
+//         its extension says, malformed or truncated.
 ReadMeshResult read_mesh(const std::string& path);
 
 }  // namespace meshmorph
