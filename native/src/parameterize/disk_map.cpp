@@ -5,8 +5,8 @@
 #include <Eigen/SparseLU>
 
 #include <cmath>
-#include <map>
-#include <unordered_map>
+#include <algorithm>
+#include <cstdint>
 
 #include "meshmorph/error.h"
 #include "meshmorph/validate/validate_mesh.h"
@@ -14,24 +14,24 @@
 namespace meshmorph {
 namespace {
 
-// The boundary loop, following each boundary edge in the direction its face walks it.
+// The boundary loop, following each boundary edge in the direction its face walks it. A directed
+// edge is on the boundary when its reverse belongs to no face; sorted arrays find that in O(F log F).
 std::vector<int> boundary_loop(const FacesRef& F, std::size_t n) {
-  std::map<std::pair<int, int>, int> count;
+  std::vector<std::uint64_t> directed;
+  directed.reserve(3 * static_cast<std::size_t>(F.rows()));
+  auto key = [n](int a, int b) { return static_cast<std::uint64_t>(a) * n + static_cast<std::uint64_t>(b); };
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      ++count[{std::min(a, b), std::max(a, b)}];
-    }
+    for (int k = 0; k < 3; ++k) directed.push_back(key(F(f, k), F(f, (k + 1) % 3)));
+  std::sort(directed.begin(), directed.end());
   std::vector<int> next(n, -1);
   int start = -1;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (count[{std::min(a, b), std::max(a, b)}] == 1) {
-        next[a] = b;
-        if (start < 0) start = a;
-      }
+  for (const std::uint64_t e : directed) {
+    const int a = static_cast<int>(e / n), b = static_cast<int>(e % n);
+    if (!std::binary_search(directed.begin(), directed.end(), key(b, a))) {
+      next[a] = b;
+      if (start < 0) start = a;
     }
+  }
   std::vector<int> loop;
   for (int v = start; v >= 0 && (loop.empty() || v != start); v = next[v]) loop.push_back(v);
   return loop;
@@ -71,25 +71,43 @@ DiskMap map_to_disk(const VerticesRef& V, const FacesRef& F, DiskWeights weights
     map.uv.row(map.boundary[k]) << std::cos(alpha), std::sin(alpha);
   }
 
-  // Directed weights w_ij for interior i, accumulated face by face.
-  std::unordered_map<long long, double> w;
-  auto add = [&](int i, int j, double value) { w[static_cast<long long>(i) * static_cast<long long>(n) + j] += value; };
+  std::vector<int> unknown(n, -1);
+  int m = 0;
+  for (std::size_t v = 0; v < n; ++v)
+    if (!on_boundary[v]) unknown[v] = m++;
+
+  // Each face adds its share of the weights w_ij of the rows of interior vertices i: to the diagonal,
+  // to the off-diagonal entry of an interior j, or to the right-hand side for a boundary j (whose
+  // position is fixed). setFromTriplets sums the duplicates.
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(12 * static_cast<std::size_t>(F.rows()));
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
+  auto add = [&](int i, int j, double w) {
+    if (unknown[i] < 0) return;
+    entries.emplace_back(unknown[i], unknown[i], w);
+    if (unknown[j] >= 0)
+      entries.emplace_back(unknown[i], unknown[j], -w);
+    else
+      rhs.row(unknown[i]) += w * map.uv.row(j);
+  };
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     for (int k = 0; k < 3; ++k) {
       const int i = F(f, k), j = F(f, (k + 1) % 3), l = F(f, (k + 2) % 3);
       switch (weights) {
-        case DiskWeights::kElrp:  // an edge at an interior vertex is seen by two faces: half each
-          add(i, j, 0.5 * (p(i) - p(j)).norm());
-          add(j, i, 0.5 * (p(i) - p(j)).norm());
+        case DiskWeights::kElrp: {  // an edge at an interior vertex is seen by two faces: half each
+          const double w = 0.5 * (p(i) - p(j)).norm();
+          add(i, j, w);
+          add(j, i, w);
           break;
+        }
         case DiskWeights::kTutte:
           add(i, j, 0.5);
           add(j, i, 0.5);
           break;
         case DiskWeights::kHarmonic: {  // the angle at l faces edge ij
-          const double cot = 1.0 / std::tan(angle_at(p(l), p(i), p(j)));
-          add(i, j, 0.5 * cot);
-          add(j, i, 0.5 * cot);
+          const double cot = 0.5 / std::tan(angle_at(p(l), p(i), p(j)));
+          add(i, j, cot);
+          add(j, i, cot);
           break;
         }
         case DiskWeights::kMeanValue: {  // tan(half the angle at i) for both edges of i in this face
@@ -101,22 +119,7 @@ DiskMap map_to_disk(const VerticesRef& V, const FacesRef& F, DiskWeights weights
       }
     }
   }
-  std::vector<int> unknown(n, -1);
-  int m = 0;
-  for (std::size_t v = 0; v < n; ++v)
-    if (!on_boundary[v]) unknown[v] = m++;
   if (m > 0) {
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(m, 2);
-    for (const auto& [key, value] : w) {
-      const int i = static_cast<int>(key / static_cast<long long>(n)), j = static_cast<int>(key % static_cast<long long>(n));
-      if (unknown[i] < 0) continue;
-      entries.emplace_back(unknown[i], unknown[i], value);
-      if (unknown[j] >= 0)
-        entries.emplace_back(unknown[i], unknown[j], -value);
-      else
-        rhs.row(unknown[i]) += value * map.uv.row(j);
-    }
     Eigen::SparseMatrix<double> A(m, m);
     A.setFromTriplets(entries.begin(), entries.end());
     Eigen::MatrixXd x;

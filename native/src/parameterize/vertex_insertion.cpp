@@ -33,25 +33,27 @@ std::vector<std::array<int, 2>> ring_faces(const OmMesh& mesh, int v0) {
   return out;
 }
 
-// The cosine of the triangle's smallest angle, which lies opposite its shortest edge (law of
-// cosines); larger smallest angles mean smaller cosines, and no trigonometry is needed.
-double cos_smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
+// The sine of the triangle's smallest angle: the angle opposite the shortest edge, between the two
+// longer edges, whose sine is twice the area over their lengths. Precise also for tiny angles (a
+// cosine rounds to 1 below about 1e-8 rad), and monotone, since the smallest angle is at most 60 deg.
+double sin_smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
+  const double twice_area = (a - c).cross(b - c).norm();
   double x = (a - b).squaredNorm(), y = (b - c).squaredNorm(), z = (c - a).squaredNorm();
   if (x > y) std::swap(x, y);
-  if (x > z) std::swap(x, z);  // x is now the shortest edge, squared
-  return (y + z - x) / (2.0 * std::sqrt(y * z));
+  if (x > z) std::swap(x, z);  // y and z are now the two longer edges, squared
+  return twice_area / std::sqrt(y * z);
 }
 
-// Larger is better: minus the largest cos(smallest angle) over the faces at c when every face is
+// Larger is better: the smallest sin(smallest angle) over the faces at c when every face is
 // positively oriented; -infinity when one is not.
 double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const std::vector<Vec3>& ring_points) {
   for (std::size_t k = 0; k < ring.size(); ++k)
     if (classify_spherical_triangle(c, ring_points[2 * k], ring_points[2 * k + 1]) != TriangleSign::kPositive)
       return -std::numeric_limits<double>::infinity();
-  double worst = -1.0;
+  double worst = 1.0;
   for (std::size_t k = 0; k < ring.size(); ++k)
-    worst = std::max(worst, cos_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]));
-  return -worst;
+    worst = std::min(worst, sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]));
+  return worst;
 }
 
 // Inside the wedge of faces that moved from `kept` to the new vertex, along its angular bisector,
@@ -112,7 +114,8 @@ void relax_vertex(OmMesh& mesh, int u, std::vector<Vec3>& scratch) {
   const double current = quality(here, ring, scratch);
   for (const double step : {1.0, 0.5, 0.25}) {
     const Vec3 moved = (here + step * (target - here)).normalized();
-    if (quality(moved, ring, scratch) >= current) {
+    const double q = quality(moved, ring, scratch);
+    if (q > -std::numeric_limits<double>::infinity() && q >= current) {  // valid, and no worse
       mesh.set_point(OpenMesh::VertexHandle(u), OmMesh::Point(moved.x(), moved.y(), moved.z()));
       return;
     }
