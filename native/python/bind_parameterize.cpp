@@ -91,7 +91,7 @@ void bind_parameterize(py::module_& m) {
         return out;
       },
       py::arg("V"), py::arg("F"), py::arg("method") = "curvature", py::arg("coarse_vertices") = 1000,
-      py::arg("allow_folds") = false, py::arg("relaxation_sweeps") = 0, "Map of a closed genus-0 mesh onto the unit sphere (curvature, alexa).");
+      py::arg("allow_folds") = false, py::arg("relaxation_sweeps") = 10, "Map of a closed genus-0 mesh onto the unit sphere (curvature, alexa).");
 }
 
 }  // namespace meshmorph::python

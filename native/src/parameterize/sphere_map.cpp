@@ -124,7 +124,7 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
                     original(simplified.mesh.F(f, 2)));
     const detail::InsertionStats stats =
         detail::insert_vertices_on_sphere(mesh, simplified.collapses, simplified.collapses.size());
-    detail::relax_on_sphere(mesh, options.relaxation_sweeps);
+    detail::relax_on_sphere(mesh, Vn, options.relaxation_sweeps);
     map.inserted_by_candidates = stats.by_candidates;
     map.inserted_by_bisector = stats.by_bisector;
     map.S.resize(V.rows(), 3);

@@ -179,11 +179,36 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
   return stats;
 }
 
-void relax_on_sphere(OmMesh& mesh, int sweeps) {
-  std::vector<Vec3> scratch;
-  for (int sweep = 0; sweep < sweeps; ++sweep)
-    for (const auto v : mesh.vertices())
-      if (!mesh.is_isolated(v)) relax_vertex(mesh, v.idx(), scratch);
+void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps) {
+  std::vector<Vec3> ring_points;
+  auto p = [&](int i) -> Vec3 { return V.row(i).transpose(); };
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (const auto vh : mesh.vertices()) {
+      if (mesh.is_isolated(vh)) continue;
+      const int u = vh.idx();
+      const auto ring = ring_faces(mesh, u);
+      ring_points.clear();
+      Vec3 target = Vec3::Zero();
+      for (const auto& [a, b] : ring) {
+        ring_points.push_back(position(mesh, a));
+        ring_points.push_back(position(mesh, b));
+        const Vec3 ea = p(a) - p(u), eb = p(b) - p(u);
+        const double half_tan = std::tan(0.5 * std::atan2(ea.cross(eb).norm(), ea.dot(eb)));
+        target += half_tan / ea.norm() * ring_points[ring_points.size() - 2] +
+                  half_tan / eb.norm() * ring_points.back();
+      }
+      target.normalize();
+      const Vec3 here = position(mesh, u);
+      const double floor = std::min(quality(here, ring, ring_points), 1e-4);
+      for (const double step : {1.0, 0.5, 0.25}) {
+        const Vec3 moved = (here + step * (target - here)).normalized();
+        if (quality(moved, ring, ring_points) >= floor) {
+          mesh.set_point(vh, OmMesh::Point(moved.x(), moved.y(), moved.z()));
+          break;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace meshmorph::detail

@@ -21,8 +21,10 @@ struct InsertionStats {
 // @throws Error when a vertex finds no valid position (the embedding would fold)
 InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count);
 
-// Sweeps of fold-free relaxation over every vertex: each moves toward the normalized mean of its
-// neighbours only as far as its faces stay positive and its smallest angle does not get worse.
-void relax_on_sphere(OmMesh& mesh, int sweeps);
+// Sweeps of fold-free, shape-aware relaxation over every vertex: each moves toward the normalized
+// mean of its neighbours with Floater's mean value weights of the 3D mesh V (so the map leans toward
+// the 3D angles), as far as its faces stay positive and its smallest angle keeps a sine of at least
+// min(current, 1e-4).
+void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps);
 
 }  // namespace meshmorph::detail
