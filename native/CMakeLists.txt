@@ -16,6 +16,10 @@ add_library(meshmorph_core STATIC
   src/parameterize/sphere_map.cpp
   src/parameterize/distortion.cpp
   src/parameterize/parameterize.cpp
+  src/warp/radial_basis.cpp
+  src/warp/rbf_interpolant.cpp
+  src/warp/mesh_quality.cpp
+  src/warp/align_features.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

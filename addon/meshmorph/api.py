@@ -16,6 +16,7 @@ Error = _native.Error
 MeshIOError = _native.MeshIOError
 InvalidMeshError = _native.InvalidMeshError
 CancelledError = _native.CancelledError
+InvalidPairsError = _native.InvalidPairsError
 Normalization = _native.Normalization
 
 Progress = Callable[[float], Optional[bool]]
@@ -147,3 +148,33 @@ def map_to_sphere(vertices, faces, method: str = "curvature", coarse_vertices: i
         raise ValueError(f"unknown sphere map method {method!r}; choose one of {', '.join(SPHERE_METHODS)}")
     return _native.map_to_sphere(as_vertices(vertices), as_faces(faces), method, int(coarse_vertices),
                                  bool(allow_folds))
+
+
+def as_pairs(pairs) -> list:
+    """Feature pairs as (source, target, name) tuples, from dicts of the pairs JSON
+    ({'source': 12, 'target': 340, 'name': 'nose'}) or from (source, target[, name]) sequences."""
+    out = []
+    for k, pair in enumerate(pairs):
+        if isinstance(pair, dict):
+            source, target, name = pair.get("source"), pair.get("target"), pair.get("name", "")
+        else:
+            source, target, name = (list(pair) + [""])[:3]
+        if isinstance(source, bool) or isinstance(target, bool) or not isinstance(source, (int, np.integer)) \
+                or not isinstance(target, (int, np.integer)):
+            raise ValueError(f"pair {k}: source and target must be vertex indices, not {source!r} and {target!r}")
+        out.append((int(source), int(target), str(name or "")))
+    return out
+
+
+def align_features(source_map, source_faces, target_map, target_faces, pairs, domain: str = "sphere",
+                   basis: str = "ctps-c2a", support_radius: float = 2.0, steps: int = 15,
+                   meet_at_midpoint: bool = True) -> dict:
+    """Warps both maps (from parameterize) so each feature pair meets, without a fold.
+
+    Returns {'source', 'target': warped (N, 3) maps, 'landmark_gap', 'source_warp', 'target_warp':
+    steps, halvings, fss_min, fss_mean, dis, seconds}. Raises InvalidPairsError naming the pairs that
+    cannot be used or aligned.
+    """
+    return _native.align_features(as_vertices(source_map, "source_map"), as_faces(source_faces),
+                                  as_vertices(target_map, "target_map"), as_faces(target_faces), domain,
+                                  as_pairs(pairs), basis, float(support_radius), int(steps), bool(meet_at_midpoint))

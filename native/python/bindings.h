@@ -12,6 +12,7 @@ void bind_validate(pybind11::module_& m);
 void bind_normalize(pybind11::module_& m);
 void bind_simplify(pybind11::module_& m);
 void bind_parameterize(pybind11::module_& m);
+void bind_warp(pybind11::module_& m);
 
 // Library reports are JSON; Python sees the same fields as plain dicts and lists.
 pybind11::object to_python(const nlohmann::json& value);

@@ -17,10 +17,12 @@ PYBIND11_MODULE(_meshmorph, m) {
   py::register_exception<meshmorph::IoError>(m, "MeshIOError", error.ptr());
   py::register_exception<meshmorph::InvalidMeshError>(m, "InvalidMeshError", error.ptr());
   py::register_exception<meshmorph::CancelledError>(m, "CancelledError", error.ptr());
+  py::register_exception<meshmorph::InvalidPairsError>(m, "InvalidPairsError", error.ptr());
 
   meshmorph::python::bind_io(m);
   meshmorph::python::bind_validate(m);
   meshmorph::python::bind_normalize(m);
   meshmorph::python::bind_simplify(m);
   meshmorph::python::bind_parameterize(m);
+  meshmorph::python::bind_warp(m);
 }

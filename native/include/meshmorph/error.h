@@ -27,6 +27,12 @@ class InvalidMeshError : public Error {
   using Error::Error;
 };
 
+// Feature pairs that cannot be used: out of range, repeated, or not alignable without folding.
+class InvalidPairsError : public Error {
+ public:
+  using Error::Error;
+};
+
 // A progress callback asked to stop.
 class CancelledError : public Error {
  public:

@@ -199,7 +199,7 @@ void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps) {
       }
       target.normalize();
       const Vec3 here = position(mesh, u);
-      const double floor = std::min(quality(here, ring, ring_points), 1e-4);
+      const double floor = std::min(quality(here, ring, ring_points), 0.05);
       for (const double step : {1.0, 0.5, 0.25}) {
         const Vec3 moved = (here + step * (target - here)).normalized();
         if (quality(moved, ring, ring_points) >= floor) {

@@ -24,7 +24,7 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
 // Sweeps of fold-free, shape-aware relaxation over every vertex: each moves toward the normalized
 // mean of its neighbours with Floater's mean value weights of the 3D mesh V (so the map leans toward
 // the 3D angles), as far as its faces stay positive and its smallest angle keeps a sine of at least
-// min(current, 1e-4).
+// min(current, 0.05): the map must keep room for the warp that follows, which folds flat slivers.
 void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps);
 
 }  // namespace meshmorph::detail
