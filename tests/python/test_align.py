@@ -52,8 +52,10 @@ def test_disk_maps_align_inside_the_disk():
     bent = V.copy()
     bent[:, 2] += 0.3 * np.sin(3 * V[:, 0])
     Q, _ = api.parameterize(bent, F)
-    inner = [i for i in range(len(V)) if np.linalg.norm(P[i, :2]) < 0.6][:6]
-    pairs = [(inner[k], inner[(k + 1) % len(inner)], f"p{k}") for k in range(2)]
+    # The same vertices on both: the bent copy's map differs, so they must move to meet.
+    inner = [i for i in range(len(V)) if np.linalg.norm(P[i, :2]) < 0.7][::7]
+    pairs = [(i, i, f"p{i}") for i in inner]
+    assert len(pairs) >= 3 and max(np.linalg.norm(P[i] - Q[i]) for i in inner) > 0.01
     result = api.align_features(P, F, Q, F, pairs, domain="disk")
     for which in ("source", "target"):
         uv = result[which][:, :2]
