@@ -11,38 +11,38 @@ double radial_basis(RadialBasis basis, double distance, double radius) {
   // h^k log h -> 0 as h -> 0 for k >= 1, so the log terms are taken as 0 at the centre.
   const double log_h = h > 0 ? std::log(h) : 0.0;
   const double u = 1.0 - h;
+  // Powers by multiplication: this runs once per vertex and control in every warp step.
+  const double h2 = h * h, h3 = h2 * h, h4 = h3 * h, h5 = h4 * h;
+  const double u2 = u * u, u4 = u2 * u2;
   switch (basis) {
     case RadialBasis::kCpC0:
       return u * u;
     case RadialBasis::kCpC2:
-      return std::pow(u, 4) * (4 * h + 1);
+      return u4 * (4 * h + 1);
     case RadialBasis::kCpC4:
-      return std::pow(u, 6) * (35 * h * h / 3 + 6 * h + 1);
+      return u4 * u2 * (35 * h2 / 3 + 6 * h + 1);
     case RadialBasis::kCpC6:
-      return std::pow(u, 8) * (32 * h * h * h + 25 * h * h + 8 * h + 1);
+      return u4 * u4 * (32 * h3 + 25 * h2 + 8 * h + 1);
     case RadialBasis::kCtpsC0:
-      return std::pow(u, 5);
+      return u4 * u;
     case RadialBasis::kCtpsC1:
-      return 1 + 80 * h * h / 3 - 40 * std::pow(h, 3) + 15 * std::pow(h, 4) - 8 * std::pow(h, 5) / 3 +
-             20 * h * h * log_h;
+      return 1 + 80 * h2 / 3 - 40 * h3 + 15 * h4 - 8 * h5 / 3 + 20 * h2 * log_h;
     case RadialBasis::kCtpsC2a:
-      return 1 - 30 * h * h - 10 * std::pow(h, 3) + 45 * std::pow(h, 4) - 6 * std::pow(h, 5) -
-             60 * std::pow(h, 3) * log_h;
+      return 1 - 30 * h2 - 10 * h3 + 45 * h4 - 6 * h5 - 60 * h3 * log_h;
     case RadialBasis::kCtpsC2b:
-      return 1 - 20 * h * h + 80 * std::pow(h, 3) - 45 * std::pow(h, 4) - 16 * std::pow(h, 5) +
-             60 * std::pow(h, 4) * log_h;
+      return 1 - 20 * h2 + 80 * h3 - 45 * h4 - 16 * h5 + 60 * h4 * log_h;
     case RadialBasis::kTps:
-      return h * h * log_h;
+      return h2 * log_h;
     case RadialBasis::kMqb:
-      return std::sqrt(1 + h * h);
+      return std::sqrt(1 + h2);
     case RadialBasis::kImqb:
-      return 1 / std::sqrt(1 + h * h);
+      return 1 / std::sqrt(1 + h2);
     case RadialBasis::kQuadric:
-      return 1 + h * h;
+      return 1 + h2;
     case RadialBasis::kInverseQuadric:
-      return 1 / (1 + h * h);
+      return 1 / (1 + h2);
     case RadialBasis::kGaussian:
-      return std::exp(-h * h);
+      return std::exp(-h2);
   }
   return 0.0;
 }
