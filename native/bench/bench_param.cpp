@@ -10,6 +10,7 @@
 //   Laplacian of the same mesh timed in the same run.
 // Exit status 0 unless a default-method map (ELRP, curvature) folds or a mesh cannot be measured.
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -510,6 +511,19 @@ struct ElrpFloor {
     });
   }
 
+  // The same system by conjugate gradients, the solver the thesis names (§IV.2.3), to choose ELRP's
+  // solver by measurement: seconds and the largest difference from the direct solution.
+  template <typename Preconditioner>
+  std::pair<double, double> run_conjugate_gradient() const {
+    Eigen::MatrixXd y;
+    const double t = seconds([&] {
+      Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Preconditioner> cg(A);
+      cg.setTolerance(1e-12);
+      y = cg.solve(rhs);
+    });
+    return {t, (y - x).cwiseAbs().maxCoeff()};
+  }
+
   // Largest difference between the floor's solution and the map's interior: shows both solved one system.
   double difference(const meshmorph::DiskMap& map) const {
     double worst = 0;
@@ -626,6 +640,17 @@ int main(int argc, char** argv) {
                 disk.validate, disk.floor);
     std::printf("  right-hand sides (max |uv_ours - uv_floor| = %.1e); flip %s\n", disk.difference,
                 folds(disk.flipped, disk.degenerate).c_str());
+    {
+      // The solver choice: direct LDLT (what map_to_disk uses) against conjugate gradients.
+      const meshmorph::DiskMap map = meshmorph::map_to_disk(dense.V, dense.F, DiskWeights::kElrp);
+      ElrpFloor system(dense, map);
+      const double direct = system.run();
+      const auto jacobi = system.run_conjugate_gradient<Eigen::DiagonalPreconditioner<double>>();
+      const auto ichol = system.run_conjugate_gradient<Eigen::IncompleteCholesky<double>>();
+      std::printf("  solver choice on this system: SimplicialLDLT %.3f s; CG + Jacobi %.3f s (max diff %.1e);\n"
+                  "  CG + incomplete Cholesky %.3f s (max diff %.1e), tolerance 1e-12\n",
+                  direct, jacobi.first, jacobi.second, ichol.first, ichol.second);
+    }
     std::vector<std::pair<std::string, SphereRow>> speed_rows;
     for (const auto& [name, target] : speed_spheres) {
       const auto row =
