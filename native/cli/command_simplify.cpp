@@ -12,7 +12,6 @@
 #include "meshmorph/io/read_mesh.h"
 #include "meshmorph/io/write_mesh.h"
 #include "meshmorph/simplify/simplify.h"
-#include "meshmorph/validate/validate_mesh.h"
 
 namespace meshmorph::cli {
 namespace {
@@ -44,7 +43,6 @@ int run_simplify(const std::vector<std::string>& words) {
   if (args.has("keep")) options.keep = parse_index_list(args.value("keep"), "keep");
 
   const ReadMeshResult input = read_mesh(path);
-  require_supported(validate_mesh(input.mesh.V, input.mesh.F), path);
 
   const auto start = std::chrono::steady_clock::now();
   SimplifyResult result;
