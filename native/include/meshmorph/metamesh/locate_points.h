@@ -1,0 +1,34 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "meshmorph/types.h"
+#include "meshmorph/warp/align_features.h"
+
+namespace meshmorph {
+
+// Where a point lies on a parametric mesh: a face and barycentric coordinates in it (they sum to 1
+// and are all >= 0 up to rounding). The metamesh records this per input, as geometry-central's
+// common-subdivision points do.
+struct SurfacePoint {
+  int face = -1;
+  Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+};
+
+// Locates each query point in the map (thesis §VI.3: point in triangle in the plane, VI.8-9; the ray
+// from the centre through the point against the flat triangle on the sphere, VI.10-16) through a
+// uniform grid over the faces' bounds, never a scan of all faces.
+// @param[in] S       #V by 3 map: unit-sphere points, or (u, v, 0) in the disk; must be an embedding
+// @param[in] F       #F by 3 faces
+// @param[in] Q       #Q by 3 points in the same domain
+// @return #Q surface points; a point in no face (outside the disk, or lost to rounding on an edge)
+//         gets the face whose barycentric coordinates are least negative, clamped onto it
+std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
+                                        WarpDomain domain);
+
+// Positions on the 3D mesh: sum_k bary_k * V(F(face, k)) (VI.1).
+MatrixX3d interpolate_positions(const VerticesRef& V, const FacesRef& F, const std::vector<SurfacePoint>& points);
+
+}  // namespace meshmorph

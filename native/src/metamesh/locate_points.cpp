@@ -1,0 +1,131 @@
+#include "meshmorph/metamesh/locate_points.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "meshmorph/error.h"
+
+namespace meshmorph {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// Barycentric coordinates of q against triangle (a, b, c): in the plane directly; on the sphere of
+// the point where the ray from the centre through q meets the triangle's plane (VI.10-16), which for
+// a ray through the triangle is the same as the three signed volumes det(q, b, c) etc. normalized.
+Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, WarpDomain domain) {
+  Vec3 w;
+  if (domain == WarpDomain::kSphere) {
+    w << q.dot(b.cross(c)), q.dot(c.cross(a)), q.dot(a.cross(b));
+  } else {
+    auto cross2 = [](const Vec3& u, const Vec3& v) { return u.x() * v.y() - u.y() * v.x(); };
+    w << cross2(b - q, c - q), cross2(c - q, a - q), cross2(a - q, b - q);
+  }
+  const double sum = w.sum();
+  return sum != 0 ? Vec3(w / sum) : Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
+}
+
+// A uniform grid of cells over [-1, 1]^3 (the sphere and the disk both fit), each listing the faces
+// whose bounds, widened by the sagitta of the sphere's cap over them, touch it.
+class FaceGrid {
+ public:
+  FaceGrid(const VerticesRef& S, const FacesRef& F, WarpDomain domain) {
+    double mean_edge = 0;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) mean_edge += (S.row(F(f, 1)) - S.row(F(f, 0))).norm();
+    mean_edge /= std::max<Eigen::Index>(F.rows(), 1);
+    cells_ = std::clamp(static_cast<int>(2.0 / std::max(2.0 * mean_edge, 1e-6)), 1, 256);
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      Vec3 lo = S.row(F(f, 0)), hi = lo;
+      double longest = 0;
+      for (int k = 0; k < 3; ++k) {
+        lo = lo.cwiseMin(Vec3(S.row(F(f, k))));
+        hi = hi.cwiseMax(Vec3(S.row(F(f, k))));
+        longest = std::max(longest, (S.row(F(f, k)) - S.row(F(f, (k + 1) % 3))).norm());
+      }
+      const double pad = (domain == WarpDomain::kSphere ? 0.5 * longest * longest : 0.0) + 1e-9;
+      const auto a = cell_of(lo.array() - pad), b = cell_of(hi.array() + pad);
+      for (int x = a[0]; x <= b[0]; ++x)
+        for (int y = a[1]; y <= b[1]; ++y)
+          for (int z = a[2]; z <= b[2]; ++z) faces_[key(x, y, z)].push_back(static_cast<int>(f));
+    }
+  }
+
+  // The faces listed in q's cell, or with reach 1 in the 27 cells around it.
+  template <typename Visit>
+  void visit_near(const Vec3& q, int reach, Visit&& visit) const {
+    const auto c = cell_of(q.array());
+    for (int x = std::max(c[0] - reach, 0); x <= std::min(c[0] + reach, cells_ - 1); ++x)
+      for (int y = std::max(c[1] - reach, 0); y <= std::min(c[1] + reach, cells_ - 1); ++y)
+        for (int z = std::max(c[2] - reach, 0); z <= std::min(c[2] + reach, cells_ - 1); ++z) {
+          const auto it = faces_.find(key(x, y, z));
+          if (it == faces_.end()) continue;
+          for (const int f : it->second)
+            if (!visit(f)) return;
+        }
+  }
+
+ private:
+  std::array<int, 3> cell_of(const Eigen::Array3d& p) const {
+    std::array<int, 3> c{};
+    for (int k = 0; k < 3; ++k)
+      c[k] = std::clamp(static_cast<int>(std::floor((p[k] + 1.0) * 0.5 * cells_)), 0, cells_ - 1);
+    return c;
+  }
+  long long key(int x, int y, int z) const { return (static_cast<long long>(x) * cells_ + y) * cells_ + z; }
+
+  int cells_ = 1;
+  std::unordered_map<long long, std::vector<int>> faces_;
+};
+
+}  // namespace
+
+std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
+                                        WarpDomain domain) {
+  MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
+  const FaceGrid grid(S, F, domain);
+  std::vector<SurfacePoint> out(static_cast<std::size_t>(Q.rows()));
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+    const Vec3 q = Q.row(i);
+    double best = -std::numeric_limits<double>::infinity();
+    SurfacePoint found;
+    auto consider = [&](int f) {
+      const Vec3 a = S.row(F(f, 0)), b = S.row(F(f, 1)), c = S.row(F(f, 2));
+      // On the sphere the face must lie on q's side of the centre (the ray, not the line).
+      if (domain == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return;
+      const Vec3 w = barycentric(a, b, c, q, domain);
+      if (w.minCoeff() > best) {
+        best = w.minCoeff();
+        found = {f, w};
+      }
+    };
+    auto until_inside = [&](int f) {
+      consider(f);
+      return best < 0;
+    };
+    grid.visit_near(q, 0, until_inside);
+    if (best < 0) grid.visit_near(q, 1, until_inside);  // rounding on a cell's edge
+    // Last resort, for points outside the disk or the map's reach: every face (rare by construction).
+    for (Eigen::Index f = 0; f < F.rows() && best < -1e-9; ++f) consider(static_cast<int>(f));
+    found.bary = found.bary.cwiseMax(0.0);
+    found.bary /= found.bary.sum();
+    out[static_cast<std::size_t>(i)] = found;
+  }
+  return out;
+}
+
+MatrixX3d interpolate_positions(const VerticesRef& V, const FacesRef& F, const std::vector<SurfacePoint>& points) {
+  MatrixX3d out(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SurfacePoint& p = points[i];
+    out.row(static_cast<Eigen::Index>(i)) =
+        p.bary[0] * V.row(F(p.face, 0)) + p.bary[1] * V.row(F(p.face, 1)) + p.bary[2] * V.row(F(p.face, 2));
+  }
+  return out;
+}
+
+}  // namespace meshmorph
