@@ -11,6 +11,7 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/disk_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/sphere_map.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/distortion.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/warp/laplacian_warp.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/warp/radial_basis.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/locate_points.cpp
 )

@@ -27,3 +27,11 @@ add_executable(meshmorph_bench_param bench_param.cpp)
 target_link_libraries(meshmorph_bench_param PRIVATE meshmorph_bench_support meshmorph_core)
 target_compile_options(meshmorph_bench_param PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_bench_param PRIVATE _USE_MATH_DEFINES)
+
+# meshmorph_bench_warp: the thesis's 2D and 3D test beds (Tables V.2 and V.3 form) for three RBFs and the
+# three Laplacian variants, and feature alignment on real sphere maps against the 1 s target (see
+# README.md). Public headers only.
+add_executable(meshmorph_bench_warp bench_warp.cpp)
+target_link_libraries(meshmorph_bench_warp PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_bench_warp PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_warp PRIVATE _USE_MATH_DEFINES)
