@@ -20,8 +20,9 @@ add_library(meshmorph_core STATIC
   src/warp/rbf_interpolant.cpp
   src/warp/mesh_quality.cpp
   src/warp/align_features.cpp
-  src/warp/laplacian_warp.cpp
   src/metamesh/locate_points.cpp
+  src/metamesh/pseudo_metamesh.cpp
+  src/warp/laplacian_warp.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

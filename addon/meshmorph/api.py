@@ -178,3 +178,13 @@ def align_features(source_map, source_faces, target_map, target_faces, pairs, do
     return _native.align_features(as_vertices(source_map, "source_map"), as_faces(source_faces),
                                   as_vertices(target_map, "target_map"), as_faces(target_faces), domain,
                                   as_pairs(pairs), basis, float(support_radius), int(steps), bool(meet_at_midpoint))
+
+
+def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, target_faces, target_map,
+                    domain: str = "sphere", max_depth: int = 10) -> dict:
+    """The pseudo-metamesh of two aligned maps (thesis §VI.3): {'faces', 'param', 'source' (t = 0),
+    'target' (t = 1), 'max_depth', 'crowded_faces', 'red_splits', 'green_splits'}."""
+    return _native.build_pseudo_metamesh(as_vertices(source_vertices), as_faces(source_faces),
+                                         as_vertices(source_map, "source_map"), as_vertices(target_vertices),
+                                         as_faces(target_faces), as_vertices(target_map, "target_map"), domain,
+                                         int(max_depth))

@@ -15,6 +15,7 @@ pybind11_add_module(_meshmorph NO_EXTRAS  # no LTO: its serial-compilation note 
   bind_simplify.cpp
   bind_parameterize.cpp
   bind_warp.cpp
+  bind_metamesh.cpp
 )
 target_link_libraries(_meshmorph PRIVATE meshmorph_core)
 target_compile_options(_meshmorph PRIVATE -Wall -Wextra)

@@ -25,4 +25,5 @@ PYBIND11_MODULE(_meshmorph, m) {
   meshmorph::python::bind_simplify(m);
   meshmorph::python::bind_parameterize(m);
   meshmorph::python::bind_warp(m);
+  meshmorph::python::bind_metamesh(m);
 }

@@ -15,21 +15,6 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// Barycentric coordinates of q against triangle (a, b, c): in the plane directly; on the sphere of
-// the point where the ray from the centre through q meets the triangle's plane (VI.10-16), which for
-// a ray through the triangle is the same as the three signed volumes det(q, b, c) etc. normalized.
-Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, WarpDomain domain) {
-  Vec3 w;
-  if (domain == WarpDomain::kSphere) {
-    w << q.dot(b.cross(c)), q.dot(c.cross(a)), q.dot(a.cross(b));
-  } else {
-    auto cross2 = [](const Vec3& u, const Vec3& v) { return u.x() * v.y() - u.y() * v.x(); };
-    w << cross2(b - q, c - q), cross2(c - q, a - q), cross2(a - q, b - q);
-  }
-  const double sum = w.sum();
-  return sum != 0 ? Vec3(w / sum) : Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
-}
-
 // A uniform grid of cells over [-1, 1]^3 (the sphere and the disk both fit), each listing the faces
 // whose bounds, widened by the sagitta of the sphere's cap over them, touch it.
 class FaceGrid {
@@ -83,6 +68,20 @@ class FaceGrid {
 };
 
 }  // namespace
+
+// On the sphere the signed volumes det(q, b, c), det(q, c, a), det(q, a, b), normalized, are the
+// barycentric coordinates of the ray's meeting point with the triangle's plane.
+Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, WarpDomain domain) {
+  Vec3 w;
+  if (domain == WarpDomain::kSphere) {
+    w << q.dot(b.cross(c)), q.dot(c.cross(a)), q.dot(a.cross(b));
+  } else {
+    auto cross2 = [](const Vec3& u, const Vec3& v) { return u.x() * v.y() - u.y() * v.x(); };
+    w << cross2(b - q, c - q), cross2(c - q, a - q), cross2(a - q, b - q);
+  }
+  const double sum = w.sum();
+  return sum != 0 ? Vec3(w / sum) : Vec3(1.0 / 3, 1.0 / 3, 1.0 / 3);
+}
 
 std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
                                         WarpDomain domain) {

@@ -28,6 +28,12 @@ struct SurfacePoint {
 std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
                                         WarpDomain domain);
 
+// Barycentric coordinates of q against the triangle (a, b, c): in the plane, or on the sphere of the
+// point where the ray from the centre through q meets the triangle's plane (VI.10-16). They sum to 1;
+// all are >= 0 exactly when q lies in the (spherical) triangle.
+Eigen::Vector3d barycentric(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                            const Eigen::Vector3d& q, WarpDomain domain);
+
 // Positions on the 3D mesh: sum_k bary_k * V(F(face, k)) (VI.1).
 MatrixX3d interpolate_positions(const VerticesRef& V, const FacesRef& F, const std::vector<SurfacePoint>& points);
 
