@@ -278,6 +278,28 @@ void radius_steps_sweep(const TestBed& bed, const Options& options) {
   }
 }
 
+// How our test-bed figures differ from the thesis's, and why (the figures are deterministic).
+void print_test_bed_notes() {
+  std::printf(
+      "\nDifferences from Tables V.2/V.3:\n"
+      "- r's unit. With r = 4 grid intervals (r4h) every RBF folds the plane in cases 2 and 3: a field of radius 4\n"
+      "  intervals moves a node one interval from the block by less than the block, and the lag adds up over the\n"
+      "  steps until the node is overrun. Read as 4 sides of the square (r4, a nearly global field) CTPS C2a and\n"
+      "  CP C2 stay fold-free in all three plane cases and the Gaussian folds in case 3, as in Table V.2, with min\n"
+      "  f_ss 0.013/0.008 in case 3 (thesis 0.021/0.017). The sweeps above show the same for every r and steps >= 5.\n"
+      "- mean f_ss: our grid scores 0.866 before any motion (right isosceles faces measured at their first corner);\n"
+      "  the thesis's plane means (0.20-0.39) lie below its own out-of-plane ones (0.43-0.68), so it normalized\n"
+      "  differently. Compare orderings, not values.\n"
+      "- dis: our RBF systems are solved exactly (complete orthogonal decomposition), so dis is round-off, except the\n"
+      "  Gaussian at r4 (nearly flat, ill-conditioned: 1-2.4 %%); the thesis's 1e-6..0.5 come from its SVD pseudo-\n"
+      "  inverse. UFLC/TLC copy the handles (dis 0; thesis 1e-9). The classical Laplacian misses by 0.5-1.1 %% with\n"
+      "  omega = 1 on the row-normalized L, the thesis by 6-20 %% (its omega and normalization are not given).\n"
+      "- UFLC and TLC fold the plane as the thesis says (ours 2/4, 22/20, 88/79 faces; thesis 21/15, 23/17, 60/51);\n"
+      "  the classical Laplacian folds case 3 here (189 faces) where the thesis reports none.\n"
+      "- In 3D the inverted column counts folds of the projection onto the plane (Table V.3 has none).\n"
+      "- Seconds: C++ on this machine against the thesis's 2.13 GHz Core2Duo.\n");
+}
+
 // ---------------------------------------------------------------------------------------------------
 // Real sphere maps
 
@@ -424,7 +446,10 @@ int main(int argc, char** argv) {
     std::printf("test bed: %td vertices, %td faces, %zu boundary nodes fixed, %zu control nodes (3 x 6 intervals)\n",
                 bed.P.rows(), bed.F.rows(), bed.boundary.size(), bed.rectangle.size());
     bool ok = !test_bed_tables(bed, options);
-    if (!options.quick) radius_steps_sweep(bed, options);
+    if (!options.quick) {
+      radius_steps_sweep(bed, options);
+      print_test_bed_notes();
+    }
     ok &= cow_triceratops(options);
     if (!options.quick) ok &= large_pairs(options);
     std::printf("\n%s\n", ok ? "no fold, no gap: exit 0" : "a default warp folded, failed or left a gap: exit 1");
