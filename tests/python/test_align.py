@@ -88,3 +88,19 @@ def test_reversed_order_of_pairs_is_an_error_that_names_pairs(cow_and_triceratop
                (2255, 1263, "hind right foot"), (901, 1342, "hind left foot")]
     with pytest.raises(api.InvalidPairsError, match="cannot be aligned|could not be aligned"):
         api.align_features(Sc, cow.faces, St, tri.faces, swapped)
+
+
+def test_pseudo_metamesh_of_the_aligned_maps(cow_and_triceratops):
+    cow, Sc, tri, St = cow_and_triceratops
+    aligned = api.align_features(Sc, cow.faces, St, tri.faces, COW_TRICERATOPS)
+    mm = api.pseudo_metamesh(cow.vertices, cow.faces, aligned["source"], tri.vertices, tri.faces, aligned["target"])
+    F = mm["faces"]
+    assert mm["source"].shape == mm["target"].shape == mm["param"].shape
+    for shape in ("source", "target"):
+        report = api.info(mm[shape], F)
+        assert report["topology"] == "sphere", report["reasons"]
+    assert folds_on_sphere(mm["param"], F) == 0
+    assert np.array_equal(mm["target"][:len(tri.vertices)], tri.vertices)
+    assert len(mm["param"]) <= len(cow.vertices) + len(tri.vertices)
+    for s, t, name in COW_TRICERATOPS:  # each feature pair corresponds through the metamesh
+        assert np.linalg.norm(mm["source"][t] - cow.vertices[s]) < 1e-9, name
