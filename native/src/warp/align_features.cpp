@@ -126,12 +126,24 @@ MatrixX3d warp_to_goals(const VerticesRef& P0, const FacesRef& F, WarpDomain dom
   int halvings_in_a_row = 0;
   MatrixX3d C(m, 3), D = MatrixX3d::Zero(m, 3), next_controls(static_cast<Eigen::Index>(n), 3);
   for (std::size_t k = 0; k < anchors.size(); ++k) C.row(static_cast<Eigen::Index>(n + k)) = P0.row(anchors[k]);
+  // The pairs whose controls sit nearest the faces that fold in a rejected step: the ones to move.
+  auto culprits = [&](const MatrixX3d& rejected) {
+    std::set<std::size_t> near;
+    for (const int f : bad_faces(rejected, F, domain)) {
+      const Vec3 centre = (P.row(F(f, 0)) + P.row(F(f, 1)) + P.row(F(f, 2))).transpose() / 3.0;
+      std::size_t nearest = 0;
+      for (std::size_t k = 1; k < n; ++k)
+        if ((C.row(k).transpose() - centre).norm() < (C.row(nearest).transpose() - centre).norm()) nearest = k;
+      near.insert(nearest);
+      if (near.size() >= 4) break;
+    }
+    std::string which;
+    for (const std::size_t k : near) which += (which.empty() ? "" : ", ") + pair_name(names, k);
+    return which;
+  };
   const int max_attempts = 64 * std::max(options.steps, 1) + options.max_halvings;
   int attempts = 0;
   while (done < 1.0 && n > 0) {
-    MESHMORPH_REQUIRE(++attempts <= max_attempts, InvalidPairsError, "the feature pairs could not be aligned in ",
-                      max_attempts, " tries: every full step folds the map (the pairs are too far apart on the maps, "
-                      "or their order around each other differs between the meshes)");
     const double t = done + step > 1.0 - 1e-12 ? 1.0 : done + step;
     for (std::size_t k = 0; k < n; ++k) {
       C.row(k) = P.row(controls[k]);
@@ -150,22 +162,13 @@ MatrixX3d warp_to_goals(const VerticesRef& P0, const FacesRef& F, WarpDomain dom
       continue;
     }
     ++report.halvings;
-    if (++halvings_in_a_row > options.max_halvings) {
-      // Name the pairs whose controls sit nearest the faces that keep folding.
-      std::set<std::size_t> culprits;
-      for (const int f : bad_faces(candidate, F, domain)) {
-        const Vec3 centre = (P.row(F(f, 0)) + P.row(F(f, 1)) + P.row(F(f, 2))).transpose() / 3.0;
-        std::size_t nearest = 0;
-        for (std::size_t k = 1; k < n; ++k)
-          if ((C.row(k).transpose() - centre).norm() < (C.row(nearest).transpose() - centre).norm()) nearest = k;
-        culprits.insert(nearest);
-        if (culprits.size() >= 4) break;
-      }
-      std::string which;
-      for (const std::size_t k : culprits) which += (which.empty() ? "" : ", ") + pair_name(names, k);
-      throw InvalidPairsError("the feature pairs cannot be aligned without folding the map near " + which +
-                              " (their order around each other differs between the meshes?)");
-    }
+    // Either no step is small enough, or only tiny steps pass and the budget runs out: both mean the
+    // warp cannot bring these pairs together without folding.
+    if (++halvings_in_a_row > options.max_halvings || ++attempts > max_attempts)
+      throw InvalidPairsError("the feature pairs cannot be aligned without folding the map near " +
+                              culprits(candidate) + " (" + std::to_string(static_cast<int>(100 * done)) +
+                              "% of the way; is their order around each other different between the meshes, or are "
+                              "they far apart on the maps? a larger support radius spreads the motion)");
     step *= 0.5;
   }
 
