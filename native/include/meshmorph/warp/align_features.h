@@ -24,7 +24,7 @@ struct AlignOptions {
   // triceratops with 7 pairs: 0.5 and 1.0 fold every step (local compression), 1.5 and 2.0 align in 15
   // steps; 2.0 keeps the worst face better (f_ss 0.016 against 0.008).
   double support_radius = 2.0;
-  int steps = 15;               // equal steps from the start to the goal (§V.5)
+  int steps = 15;               // equal steps (§V.5); 5, 15 and 30 all align cow and triceratops, worst f_ss alike
   int max_halvings = 16;        // a step that would fold is halved at most this many times in a row
   bool meet_at_midpoint = true;  // false: the source's features move onto the target's, which stay
 };
