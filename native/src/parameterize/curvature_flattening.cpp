@@ -6,10 +6,13 @@
 #include <queue>
 #include <vector>
 
+#include "detail/triangle_angles.h"
 #include "meshmorph/parameterize/sphere_validity.h"
 
 namespace meshmorph::detail {
 namespace {
+
+using detail::angle_at;
 
 // Vertex-to-face and vertex-to-vertex adjacency in compressed rows.
 struct Adjacency {
@@ -34,11 +37,6 @@ struct Adjacency {
       }
   }
 };
-
-double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d u = a - apex, w = b - apex;
-  return std::atan2(u.cross(w).norm(), u.dot(w));
-}
 
 }  // namespace
 

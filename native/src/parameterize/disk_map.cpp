@@ -8,11 +8,14 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "detail/triangle_angles.h"
 #include "meshmorph/error.h"
 #include "meshmorph/validate/validate_mesh.h"
 
 namespace meshmorph {
 namespace {
+
+using detail::angle_at;
 
 // The boundary loop, following each boundary edge in the direction its face walks it. A directed
 // edge is on the boundary when its reverse belongs to no face; sorted arrays find that in O(F log F).
@@ -35,11 +38,6 @@ std::vector<int> boundary_loop(const FacesRef& F, std::size_t n) {
   std::vector<int> loop;
   for (int v = start; v >= 0 && (loop.empty() || v != start); v = next[v]) loop.push_back(v);
   return loop;
-}
-
-double angle_at(const Eigen::Vector3d& apex, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-  const Eigen::Vector3d u = a - apex, w = b - apex;
-  return std::atan2(u.cross(w).norm(), u.dot(w));
 }
 
 }  // namespace

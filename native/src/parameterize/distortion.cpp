@@ -7,15 +7,14 @@
 #include <cmath>
 #include <vector>
 
+#include "detail/triangle_angles.h"
+
 namespace meshmorph {
 namespace {
 
-using Vec3 = Eigen::Vector3d;
+using detail::angle_at;
 
-double angle_at(const Vec3& apex, const Vec3& a, const Vec3& b) {
-  const Vec3 u = a - apex, w = b - apex;
-  return std::atan2(u.cross(w).norm(), u.dot(w));
-}
+using Vec3 = Eigen::Vector3d;
 
 double area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); }
 
