@@ -22,6 +22,7 @@ add_library(meshmorph_core STATIC
   src/warp/align_features.cpp
   src/metamesh/locate_points.cpp
   src/metamesh/pseudo_metamesh.cpp
+  src/morph/morph.cpp
   src/warp/laplacian_warp.cpp
 )
 target_include_directories(meshmorph_core
@@ -46,6 +47,7 @@ add_executable(meshmorph
   cli/command_info.cpp
   cli/command_simplify.cpp
   cli/command_param.cpp
+  cli/command_morph.cpp
 )
 target_include_directories(meshmorph PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(meshmorph PRIVATE meshmorph_core)

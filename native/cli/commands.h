@@ -19,5 +19,6 @@ enum ExitStatus : int {
 int run_info(const std::vector<std::string>& words);
 int run_simplify(const std::vector<std::string>& words);
 int run_param(const std::vector<std::string>& words);
+int run_morph(const std::vector<std::string>& words);
 
 }  // namespace meshmorph::cli

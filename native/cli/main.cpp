@@ -22,6 +22,8 @@ constexpr const char* kUsageText =
     "      simplify by edge collapses to N vertices, keeping topology and the listed vertices\n"
     "  param MESH [--method elrp|tutte|mvc|harmonic|curvature|alexa] --out OUT.obj [--report R.json] [--json]\n"
     "      map onto the unit disk (u v 0) or sphere; default ELRP for disks, curvature for closed meshes\n"
+    "  morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K] [--json]\n"
+    "      one mesh in both shapes: OUTDIR/metamesh_source.obj, metamesh_target.obj, report.json, frames\n"
     "\n"
     "Meshes: .off, .obj, .ply, .stl. Exit status: 0 ok, 2 usage, 3 unreadable file, 4 unsupported mesh,\n"
     "5 a baseline map folded (its output is still written).\n";
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     if (command == "info") return run_info(words);
     if (command == "simplify") return run_simplify(words);
     if (command == "param") return run_param(words);
+    if (command == "morph") return run_morph(words);
     if (command == "--help" || command == "-h" || command == "help") {
       std::cout << kUsageText;
       return kOk;
@@ -47,6 +50,9 @@ int main(int argc, char** argv) {
   } catch (const meshmorph::IoError& e) {
     std::cerr << "meshmorph: " << e.what() << '\n';
     return kIoError;
+  } catch (const meshmorph::InvalidPairsError& e) {
+    std::cerr << "meshmorph: " << e.what() << '\n';
+    return kInvalidMesh;
   } catch (const meshmorph::InvalidMeshError& e) {
     std::cerr << "meshmorph: " << e.what() << '\n';
     return kInvalidMesh;

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "meshmorph/metamesh/pseudo_metamesh.h"
+#include "meshmorph/types.h"
+#include "meshmorph/warp/align_features.h"
+
+namespace meshmorph {
+
+struct MorphOptions {
+  AlignOptions align;
+  MetameshOptions metamesh;
+  // Called between stages with the fraction done and the stage's name; returning false cancels
+  // (CancelledError).
+  std::function<bool(double, const std::string&)> progress;
+};
+
+// One mesh in two shapes: the metamesh's faces and its vertices at t = 0 (on the source, in the
+// source's coordinates) and at t = 1 (on the target, in the target's). Any shape in between is the
+// linear blend (VI.18).
+struct MorphResult {
+  MatrixX3i F;
+  MatrixX3d source;
+  MatrixX3d target;
+  nlohmann::json report;  // counts, seconds per stage, map flips and distortion, warp figures, landmark gap
+
+  // (1 - t) * source + t * target
+  MatrixX3d at(double t) const;
+};
+
+// The whole pipeline (thesis §III.5): validate both inputs (of the same kind), parameterize both onto
+// the sphere or the disk (which normalizes and simplifies as the method needs), align the feature
+// pairs, build the pseudo-metamesh.
+// @throws InvalidMeshError naming "source" or "target", InvalidPairsError, CancelledError
+MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
+                  const std::vector<FeaturePair>& pairs, const MorphOptions& options = {});
+
+// Reads the pairs JSON of DESIGN.md: {"pairs": [{"source": 12, "target": 340, "name": "nose"}, ...]}.
+// @throws IoError (missing or unreadable file, not JSON) and InvalidPairsError (wrong fields), naming the file
+std::vector<FeaturePair> read_pairs(const std::string& path);
+
+}  // namespace meshmorph

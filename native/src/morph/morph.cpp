@@ -1,0 +1,105 @@
+#include "meshmorph/morph/morph.h"
+
+#include <chrono>
+#include <fstream>
+
+#include "meshmorph/error.h"
+#include "meshmorph/parameterize/parameterize.h"
+#include "meshmorph/validate/validate_mesh.h"
+
+namespace meshmorph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+nlohmann::json warp_json(const WarpReport& w) {
+  return {{"steps", w.steps},       {"halvings", w.halvings}, {"fss_min", w.fss_min}, {"fss_mean", w.fss_mean},
+          {"dis_percent", w.dis},   {"seconds", w.seconds}};
+}
+
+}  // namespace
+
+MatrixX3d MorphResult::at(double t) const { return ((1.0 - t) * source + t * target).eval(); }
+
+MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
+                  const std::vector<FeaturePair>& pairs, const MorphOptions& options) {
+  const auto start = Clock::now();
+  auto report_progress = [&](double fraction, const std::string& stage) {
+    if (options.progress && !options.progress(fraction, stage)) throw CancelledError("the morph was cancelled");
+  };
+  MorphResult result;
+  nlohmann::json& r = result.report;
+
+  report_progress(0.0, "validate");
+  auto t = Clock::now();
+  const MeshReport source_mesh = validate_mesh(Vs, Fs), target_mesh = validate_mesh(Vt, Ft);
+  require_supported(source_mesh, "source");
+  require_supported(target_mesh, "target");
+  MESHMORPH_REQUIRE(source_mesh.topology == target_mesh.topology, InvalidMeshError,
+                    "the source is ", to_string(source_mesh.topology), "-like but the target is ",
+                    to_string(target_mesh.topology), "-like; both must be closed or both disk-like");
+  const WarpDomain domain = source_mesh.topology == Topology::kSphere ? WarpDomain::kSphere : WarpDomain::kDisk;
+  r["domain"] = to_string(source_mesh.topology);
+  r["input"] = {{"source", {{"vertices", Vs.rows()}, {"faces", Fs.rows()}}},
+                {"target", {{"vertices", Vt.rows()}, {"faces", Ft.rows()}}}};
+  r["seconds"]["validate"] = since(t);
+
+  report_progress(0.1, "parameterize source");
+  t = Clock::now();
+  const Parameterization source_map = parameterize(Vs, Fs);
+  report_progress(0.4, "parameterize target");
+  const Parameterization target_map = parameterize(Vt, Ft);
+  r["seconds"]["parameterize"] = since(t);
+  r["parameterization"] = {{"source", source_map.report}, {"target", target_map.report}};
+  MESHMORPH_REQUIRE(source_map.valid && target_map.valid, Error, "a parameterization folded");
+
+  report_progress(0.7, "align");
+  t = Clock::now();
+  const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
+  r["seconds"]["align"] = since(t);
+  r["alignment"] = {{"pairs", pairs.size()},
+                    {"landmark_gap", aligned.landmark_gap},
+                    {"source", warp_json(aligned.source_report)},
+                    {"target", warp_json(aligned.target_report)}};
+
+  report_progress(0.85, "metamesh");
+  t = Clock::now();
+  PseudoMetamesh mm =
+      build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, options.metamesh);
+  r["seconds"]["metamesh"] = since(t);
+  r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
+                   {"crowded_faces", mm.crowded_faces}, {"red_splits", mm.red_splits},
+                   {"green_splits", mm.green_splits}};
+  result.F = std::move(mm.F);
+  result.source = std::move(mm.source);
+  result.target = std::move(mm.target);
+  r["seconds"]["total"] = since(start);
+  report_progress(1.0, "done");
+  return result;
+}
+
+std::vector<FeaturePair> read_pairs(const std::string& path) {
+  std::ifstream in(path);
+  MESHMORPH_REQUIRE(in.good(), IoError, path, ": cannot open the pairs file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(path + ": not a JSON file (" + e.what() + ")");
+  }
+  MESHMORPH_REQUIRE(j.is_object() && j.contains("pairs") && j["pairs"].is_array(), InvalidPairsError, path,
+                    ": expected {\"pairs\": [{\"source\": i, \"target\": j, \"name\": \"...\"}, ...]}");
+  std::vector<FeaturePair> pairs;
+  for (std::size_t k = 0; k < j["pairs"].size(); ++k) {
+    const auto& p = j["pairs"][k];
+    MESHMORPH_REQUIRE(p.is_object() && p.contains("source") && p.contains("target") && p["source"].is_number_integer() &&
+                          p["target"].is_number_integer(),
+                      InvalidPairsError, path, ": pair ", k, " needs integer \"source\" and \"target\" vertex indices");
+    pairs.push_back({p["source"].get<int>(), p["target"].get<int>(),
+                     p.contains("name") && p["name"].is_string() ? p["name"].get<std::string>() : std::string()});
+  }
+  return pairs;
+}
+
+}  // namespace meshmorph
