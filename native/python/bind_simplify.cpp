@@ -2,9 +2,9 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
-#include <exception>
 
 #include "bindings.h"
+#include "progress.h"
 #include "meshmorph/error.h"
 #include "meshmorph/simplify/simplify.h"
 
@@ -14,35 +14,6 @@ namespace meshmorph::python {
 namespace {
 
 using CollapseArray = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
-
-// Calls a Python progress callback from native code: takes the GIL for the call, turns a false
-// answer into a cancel, and keeps an exception the callback raised so it can be re-raised as is.
-class PythonProgress {
- public:
-  explicit PythonProgress(py::object callback) : callback_(std::move(callback)) {}
-
-  std::function<bool(double)> as_function() {
-    if (callback_.is_none()) return {};
-    return [this](double fraction) {
-      py::gil_scoped_acquire gil;
-      try {
-        const py::object answer = callback_(fraction);
-        return answer.is_none() || answer.cast<bool>();
-      } catch (py::error_already_set&) {
-        raised_ = std::current_exception();
-        return false;
-      }
-    };
-  }
-
-  void rethrow_if_raised() const {
-    if (raised_) std::rethrow_exception(raised_);
-  }
-
- private:
-  py::object callback_;
-  std::exception_ptr raised_;
-};
 
 CollapseArray to_array(const std::vector<EdgeCollapse>& collapses) {
   CollapseArray out(static_cast<Eigen::Index>(collapses.size()), 4);

@@ -26,4 +26,5 @@ PYBIND11_MODULE(_meshmorph, m) {
   meshmorph::python::bind_parameterize(m);
   meshmorph::python::bind_warp(m);
   meshmorph::python::bind_metamesh(m);
+  meshmorph::python::bind_morph(m);
 }

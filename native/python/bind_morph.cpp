@@ -1,0 +1,49 @@
+#include <pybind11/eigen.h>
+#include <pybind11/stl.h>
+
+#include <tuple>
+
+#include "bindings.h"
+#include "meshmorph/error.h"
+#include "meshmorph/morph/morph.h"
+#include "progress.h"
+
+namespace py = pybind11;
+
+namespace meshmorph::python {
+
+void bind_morph(py::module_& m) {
+  m.def(
+      "morph",
+      [](const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
+         const std::vector<std::tuple<int, int, std::string>>& pairs, const std::string& basis, double support_radius,
+         int steps, py::object progress) {
+        PythonProgress relay(std::move(progress));
+        MorphOptions options;
+        options.align.basis = parse_radial_basis(basis);
+        options.align.support_radius = support_radius;
+        options.align.steps = steps;
+        options.progress = relay.as_function<std::string>();
+        std::vector<FeaturePair> feature_pairs;
+        for (const auto& [s, t, name] : pairs) feature_pairs.push_back({s, t, name});
+        MorphResult result;
+        try {
+          py::gil_scoped_release release;
+          result = morph(Vs, Fs, Vt, Ft, feature_pairs, options);
+        } catch (const CancelledError&) {
+          relay.rethrow_if_raised();  // an exception from the callback wins over the plain cancel
+          throw;
+        }
+        py::dict out;
+        out["faces"] = std::move(result.F);
+        out["source"] = std::move(result.source);
+        out["target"] = std::move(result.target);
+        out["report"] = to_python(result.report);
+        return out;
+      },
+      py::arg("Vs"), py::arg("Fs"), py::arg("Vt"), py::arg("Ft"), py::arg("pairs"), py::arg("basis") = "ctps-c2a",
+      py::arg("support_radius") = 2.0, py::arg("steps") = 15, py::arg("progress") = py::none(),
+      "The whole morph: metamesh faces, positions at t = 0 and t = 1 (each input's coordinates), report.");
+}
+
+}  // namespace meshmorph::python

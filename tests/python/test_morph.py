@@ -1,0 +1,79 @@
+"""The morph as one call, from Python and from the command line, on cow and triceratops."""
+
+import json
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+from conftest import grid_disk
+from meshmorph import api
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+PAIRS = ROOT / "examples" / "cow_triceratops.json"
+CLI = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
+
+
+@pytest.fixture(scope="module")
+def meshes(data_dir):
+    return api.read_mesh(data_dir / "cow.off"), api.read_mesh(data_dir / "triceratops.off")
+
+
+def test_morph_gives_one_mesh_in_both_shapes(meshes):
+    cow, tri = meshes
+    pairs = json.loads(PAIRS.read_text())["pairs"]
+    stages = []
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs,
+                       progress=lambda fraction, stage: stages.append((fraction, stage)))
+    F = result["faces"]
+    for shape in ("source", "target"):
+        report = api.info(result[shape], F)
+        assert report["topology"] == "sphere" and report["degenerate_faces"] == 0, report["reasons"]
+    # t = 1 is the target itself: its vertices come first, unchanged, the rest on its edges.
+    assert np.array_equal(result["target"][:len(tri.vertices)], tri.vertices)
+    # Feature pairs correspond: the metamesh vertex of each target feature sits on the source feature.
+    for p in pairs:
+        assert np.linalg.norm(result["source"][p["target"]] - cow.vertices[p["source"]]) < 1e-9, p["name"]
+    r = result["report"]
+    assert r["domain"] == "sphere" and r["alignment"]["landmark_gap"] < 1e-9
+    assert r["metamesh"]["vertices"] == len(result["source"]) <= len(cow.vertices) + len(tri.vertices)
+    assert set(r["seconds"]) >= {"validate", "parameterize", "align", "metamesh", "total"}
+    assert r["parameterization"]["source"]["flipped_faces"] == 0
+    assert [s for _, s in stages][0] == "validate" and stages[-1] == (1.0, "done")
+    assert [f for f, _ in stages] == sorted(f for f, _ in stages)
+
+
+def test_morph_can_be_cancelled_and_rejects_bad_input(meshes, data_dir):
+    cow, tri = meshes
+    pairs = json.loads(PAIRS.read_text())["pairs"]
+    with pytest.raises(api.CancelledError):
+        api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, progress=lambda f, s: s != "align")
+    mushroom = api.read_mesh(data_dir / "mushroom.off")
+    with pytest.raises(api.InvalidMeshError, match="sphere-like but the target is disk-like"):
+        api.morph(cow.vertices, cow.faces, mushroom.vertices, mushroom.faces, [(0, 0)])
+    with pytest.raises(api.InvalidPairsError, match="target vertex 99999 does not exist"):
+        api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, [(0, 99999, "nose")])
+    V, F = grid_disk(4)
+    with pytest.raises(api.InvalidMeshError, match="source: unsupported mesh"):
+        api.morph(V, np.vstack([F, F[:1]]), V, F, [(0, 0)])
+
+
+def test_cli_morph_writes_the_outputs(tmp_path, data_dir):
+    out = tmp_path / "morph"
+    done = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
+                           "--out", out, "--frames", "3"], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    source, target = api.read_mesh(out / "metamesh_source.obj"), api.read_mesh(out / "metamesh_target.obj")
+    assert np.array_equal(source.faces, target.faces)
+    middle = api.read_mesh(out / "frame_0001.obj")
+    assert np.allclose(middle.vertices, 0.5 * (source.vertices + target.vertices), atol=1e-12)
+    report = json.loads((out / "report.json").read_text())
+    assert report["metamesh"]["vertices"] == len(source.vertices)
+    missing = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs",
+                              tmp_path / "none.json", "--out", out], capture_output=True, text=True)
+    assert missing.returncode == 3 and "none.json: cannot open the pairs file" in missing.stderr
+    mixed = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "mushroom.off", "--pairs", PAIRS,
+                            "--out", out], capture_output=True, text=True)
+    assert mixed.returncode == 4 and "disk-like" in mixed.stderr
