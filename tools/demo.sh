@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The demo command: installs, builds, and shows the pipeline as far as it exists on two real meshes
-# (cow and triceratops from Debian's libcgal-demo): validation, simplification and sphere maps on the
-# CLI, then in headless Blender the inputs, their simplified versions, their sphere maps and the maps
-# after aligning the shipped feature pairs, saved as a .blend and rendered to a picture.
+# The demo command: installs, builds, and morphs cow into triceratops (Debian's libcgal-demo meshes,
+# the pairs of examples/cow_triceratops.json): on the CLI (info, param, morph with frames), then in
+# headless Blender, which saves a .blend with the morph as keyframed shape keys and renders a picture
+# of the aligned sphere maps and five frames of the morph.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
@@ -14,9 +14,11 @@ cmake --build build -j"$(nproc)"
 
 for mesh in cow triceratops; do
   ./build/native/meshmorph info ".cache/meshes/$mesh.off"
-  ./build/native/meshmorph simplify ".cache/meshes/$mesh.off" --vertices 500 --out "$out/${mesh}_500.obj"
   ./build/native/meshmorph param ".cache/meshes/$mesh.off" --out "$out/${mesh}_sphere.obj" --report "$out/${mesh}_sphere.json"
 done
+
+./build/native/meshmorph morph .cache/meshes/cow.off .cache/meshes/triceratops.off \
+  --pairs examples/cow_triceratops.json --out "$out/morph" --frames 5
 
 blender -b --factory-startup --python-exit-code 1 --python tools/demo_scene.py -- \
   --meshes .cache/meshes/cow.off .cache/meshes/triceratops.off --pairs examples/cow_triceratops.json --out "$out"
