@@ -56,7 +56,7 @@ def mark(points, location, prefix):
 
 def main():
     args = arguments()
-    out = pathlib.Path(args.out)
+    out = pathlib.Path(args.out).resolve()  # Blender saves to absolute paths only
     out.mkdir(parents=True, exist_ok=True)
     bpy.ops.wm.read_homefile(use_empty=True)
     scene = bpy.context.scene
