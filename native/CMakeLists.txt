@@ -22,6 +22,7 @@ add_library(meshmorph_core STATIC
   src/warp/align_features.cpp
   src/metamesh/locate_points.cpp
   src/metamesh/pseudo_metamesh.cpp
+  src/metamesh/surface_distance.cpp
   src/morph/morph.cpp
   src/warp/laplacian_warp.cpp
 )

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "meshmorph/error.h"
+#include "meshmorph/metamesh/surface_distance.h"
 #include "meshmorph/parameterize/parameterize.h"
 #include "meshmorph/validate/validate_mesh.h"
 
@@ -71,6 +72,12 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
                    {"crowded_faces", mm.crowded_faces}, {"red_splits", mm.red_splits},
                    {"green_splits", mm.green_splits}};
+  report_progress(0.95, "measure");
+  t = Clock::now();
+  // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal.
+  r["approximation"] = {{"source_hausdorff_percent", hausdorff_percent(mm.source, mm.F, Vs, Fs)},
+                        {"target_hausdorff_percent", hausdorff_percent(mm.target, mm.F, Vt, Ft)}};
+  r["seconds"]["measure"] = since(t);
   result.F = std::move(mm.F);
   result.source = std::move(mm.source);
   result.target = std::move(mm.target);

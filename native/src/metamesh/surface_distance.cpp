@@ -1,0 +1,138 @@
+#include "meshmorph/metamesh/surface_distance.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+#include <vector>
+
+namespace meshmorph {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// The closest point of triangle (a, b, c) to p, by the Voronoi regions of its corners and edges.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denominator = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denominator) + ac * (vc * denominator);
+}
+
+// Faces binned by their bounding boxes in a uniform grid over the mesh's bounds.
+class TriangleGrid {
+ public:
+  TriangleGrid(const VerticesRef& V, const FacesRef& F) : V_(V), F_(F) {
+    lo_ = V.colwise().minCoeff().transpose();
+    const Vec3 hi = V.colwise().maxCoeff().transpose();
+    double mean_edge = 0;
+    for (Eigen::Index f = 0; f < F.rows(); ++f) mean_edge += (V.row(F(f, 1)) - V.row(F(f, 0))).norm();
+    mean_edge /= std::max<Eigen::Index>(F.rows(), 1);
+    cell_ = std::max({2.0 * mean_edge, (hi - lo_).maxCoeff() / 200.0, 1e-12});
+    for (int k = 0; k < 3; ++k) size_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo_[k]) / cell_)) + 1);
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      Vec3 a = V.row(F(f, 0)), b = a;
+      for (int k = 1; k < 3; ++k) {
+        a = a.cwiseMin(Vec3(V.row(F(f, k))));
+        b = b.cwiseMax(Vec3(V.row(F(f, k))));
+      }
+      const auto ca = cell_of(a), cb = cell_of(b);
+      for (int x = ca[0]; x <= cb[0]; ++x)
+        for (int y = ca[1]; y <= cb[1]; ++y)
+          for (int z = ca[2]; z <= cb[2]; ++z) cells_[key(x, y, z)].push_back(static_cast<int>(f));
+    }
+  }
+
+  // Rings of cells around p until no closer face can remain outside them.
+  double distance(const Vec3& p) const {
+    const auto c = cell_of(p);
+    double best = std::numeric_limits<double>::infinity();
+    const int largest = std::max({size_[0], size_[1], size_[2]});
+    for (int r = 0; r <= largest; ++r) {
+      for (int x = c[0] - r; x <= c[0] + r; ++x)
+        for (int y = c[1] - r; y <= c[1] + r; ++y)
+          for (int z = c[2] - r; z <= c[2] + r; ++z) {
+            if (std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) != r) continue;
+            const auto it = cells_.find(key(x, y, z));
+            if (it == cells_.end()) continue;
+            for (const int f : it->second) {
+              const Vec3 q = closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+              best = std::min(best, (q - p).norm());
+            }
+          }
+      // Faces outside the block of rings 0..r are farther than the block's walls are from p.
+      double walls = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        walls = std::min(walls, p[k] - (lo_[k] + (c[k] - r) * cell_));
+        walls = std::min(walls, lo_[k] + (c[k] + r + 1) * cell_ - p[k]);
+      }
+      if (best <= walls) break;
+    }
+    return best;
+  }
+
+ private:
+  std::array<int, 3> cell_of(const Vec3& p) const {
+    std::array<int, 3> c{};
+    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - lo_[k]) / cell_), 0, size_[k] - 1);
+    return c;
+  }
+  long long key(int x, int y, int z) const {
+    return (static_cast<long long>(x) * (size_[1] + 2) + y) * (size_[2] + 2) + z;
+  }
+
+  const VerticesRef& V_;
+  const FacesRef& F_;
+  Vec3 lo_;
+  double cell_ = 1;
+  std::array<int, 3> size_{};
+  std::unordered_map<long long, std::vector<int>> cells_;
+};
+
+MatrixX3d samples_of(const VerticesRef& V, const FacesRef& F) {
+  MatrixX3d S(V.rows() + F.rows(), 3);
+  S.topRows(V.rows()) = V;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    S.row(V.rows() + f) = (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+  return S;
+}
+
+}  // namespace
+
+SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F) {
+  SurfaceDistance d;
+  if (P.rows() == 0 || F.rows() == 0) return d;
+  const TriangleGrid grid(V, F);
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const double e = grid.distance(P.row(i).transpose());
+    d.max = std::max(d.max, e);
+    d.mean += e;
+  }
+  d.mean /= static_cast<double>(P.rows());
+  return d;
+}
+
+double hausdorff_percent(const VerticesRef& VA, const FacesRef& FA, const VerticesRef& VB, const FacesRef& FB) {
+  const double diagonal = (VB.colwise().maxCoeff() - VB.colwise().minCoeff()).norm();
+  const double ab = distance_to_surface(samples_of(VA, FA), VB, FB).max;
+  const double ba = distance_to_surface(samples_of(VB, FB), VA, FA).max;
+  return diagonal > 0 ? 100.0 * std::max(ab, ba) / diagonal : 0.0;
+}
+
+}  // namespace meshmorph
