@@ -172,7 +172,7 @@ def align_features(source_map, source_faces, target_map, target_faces, pairs, do
     """Warps both maps (from parameterize) so each feature pair meets, without a fold.
 
     Returns {'source', 'target': warped (N, 3) maps, 'landmark_gap', 'source_warp', 'target_warp':
-    steps, halvings, fss_min, fss_mean, dis, seconds}. Raises InvalidPairsError naming the pairs that
+    steps, halvings, fss_min, fss_mean, dis_percent, largest_travel, seconds}. Raises InvalidPairsError naming the pairs that
     cannot be used or aligned.
     """
     return _native.align_features(as_vertices(source_map, "source_map"), as_faces(source_faces),

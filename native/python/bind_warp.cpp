@@ -32,23 +32,12 @@ void bind_warp(py::module_& m) {
           r = align_features(Ps, Fs, Pt, Ft, domain == "sphere" ? WarpDomain::kSphere : WarpDomain::kDisk,
                              feature_pairs, options);
         }
-        auto report = [](const WarpReport& w) {
-          py::dict d;
-          d["steps"] = w.steps;
-          d["halvings"] = w.halvings;
-          d["fss_min"] = w.fss_min;
-          d["fss_mean"] = w.fss_mean;
-          d["dis"] = w.dis;
-          d["largest_travel"] = w.largest_travel;
-          d["seconds"] = w.seconds;
-          return d;
-        };
         py::dict out;
         out["source"] = std::move(r.source);
         out["target"] = std::move(r.target);
         out["landmark_gap"] = r.landmark_gap;
-        out["source_warp"] = report(r.source_report);
-        out["target_warp"] = report(r.target_report);
+        out["source_warp"] = to_python(to_json(r.source_report));
+        out["target_warp"] = to_python(to_json(r.target_report));
         return out;
       },
       py::arg("Ps"), py::arg("Fs"), py::arg("Pt"), py::arg("Ft"), py::arg("domain"), py::arg("pairs"),

@@ -34,7 +34,7 @@ def test_real_pairs_meet_without_folds(cow_and_triceratops):
         assert 0 < result[f"{which}_warp"]["fss_min"] <= result[f"{which}_warp"]["fss_mean"] <= 1
     gaps = [np.linalg.norm(result["source"][s] - result["target"][t]) for s, t, _ in COW_TRICERATOPS]
     assert max(gaps) < 1e-9 and result["landmark_gap"] == pytest.approx(max(gaps), abs=1e-15)
-    assert result["source_warp"]["dis"] < 1e-9
+    assert result["source_warp"]["dis_percent"] < 1e-9
 
 
 def test_moving_only_the_source(cow_and_triceratops):

@@ -14,11 +14,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-nlohmann::json warp_json(const WarpReport& w) {
-  return {{"steps", w.steps},       {"halvings", w.halvings}, {"fss_min", w.fss_min}, {"fss_mean", w.fss_mean},
-          {"dis_percent", w.dis},   {"seconds", w.seconds}};
-}
-
 }  // namespace
 
 MatrixX3d MorphResult::at(double t) const { return ((1.0 - t) * source + t * target).eval(); }
@@ -61,8 +56,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   r["seconds"]["align"] = since(t);
   r["alignment"] = {{"pairs", pairs.size()},
                     {"landmark_gap", aligned.landmark_gap},
-                    {"source", warp_json(aligned.source_report)},
-                    {"target", warp_json(aligned.target_report)}};
+                    {"source", to_json(aligned.source_report)},
+                    {"target", to_json(aligned.target_report)}};
 
   report_progress(0.85, "metamesh");
   t = Clock::now();

@@ -94,6 +94,12 @@ std::string pair_name(const std::vector<std::string>& names, std::size_t k) {
 
 }  // namespace
 
+nlohmann::json to_json(const WarpReport& w) {
+  return {{"steps", w.steps},          {"halvings", w.halvings}, {"fss_min", w.fss_min},
+          {"fss_mean", w.fss_mean},    {"dis_percent", w.dis},   {"largest_travel", w.largest_travel},
+          {"seconds", w.seconds}};
+}
+
 MatrixX3d warp_to_goals(const VerticesRef& P0, const FacesRef& F, WarpDomain domain, const std::vector<int>& controls,
                         const VerticesRef& goals, const std::vector<std::string>& names, const AlignOptions& options,
                         WarpReport& report) {

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "meshmorph/types.h"
 #include "meshmorph/warp/radial_basis.h"
 
@@ -39,6 +41,10 @@ struct WarpReport {
   double largest_travel = 0.0;  // the longest distance a control moved
   double seconds = 0.0;
 };
+
+// The report as JSON, for the morph's report.json and the Python dicts: steps, halvings, fss_min,
+// fss_mean, dis_percent, largest_travel, seconds.
+nlohmann::json to_json(const WarpReport& report);
 
 struct AlignResult {
   MatrixX3d source;     // the source map after warping, same rows as given
