@@ -16,19 +16,22 @@ bl_info = {
 }
 
 
+# The add-on's modules, registered in this order (unregistered in reverse). Each has register() and
+# unregister(). properties comes first: the others refer to its property groups.
+MODULES = ("properties", "operators")
+
+
+def _modules():
+    import importlib
+
+    return [importlib.import_module(f".{name}", __name__) for name in MODULES]
+
+
 def register():
-    import bpy
-
-    from . import operators
-
-    for cls in operators.CLASSES:
-        bpy.utils.register_class(cls)
+    for module in _modules():
+        module.register()
 
 
 def unregister():
-    import bpy
-
-    from . import operators
-
-    for cls in reversed(operators.CLASSES):
-        bpy.utils.unregister_class(cls)
+    for module in reversed(_modules()):
+        module.unregister()

@@ -48,3 +48,13 @@ class MESHMORPH_OT_check_mesh(bpy.types.Operator):
 
 
 CLASSES = (MESHMORPH_OT_check_mesh,)
+
+
+def register():
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+
+
+def unregister():
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)
