@@ -25,3 +25,21 @@ if(MESHMORPH_PYTHON AND BLENDER)
       "MESHMORPH_DATA_DIR=${MESHMORPH_DATA_DIR};MESHMORPH_ADDON_DIR=${PROJECT_SOURCE_DIR}/addon")
   endforeach()
 endif()
+
+# Tests of the add-on's user interface: Blender with a window, under a virtual X server. Each script
+# drives the window from a timer and quits Blender itself.
+find_program(XVFB_RUN xvfb-run)
+if(MESHMORPH_PYTHON AND BLENDER AND XVFB_RUN)
+  file(GLOB gui_tests ${PROJECT_SOURCE_DIR}/blender_tests/gui_*.py)
+  foreach(script ${gui_tests})
+    get_filename_component(name ${script} NAME_WE)
+    add_test(NAME blender_${name}
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+              ${BLENDER} --factory-startup --python-exit-code 1 --python ${script})
+    set_tests_properties(blender_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "MESHMORPH_DATA_DIR=${MESHMORPH_DATA_DIR};MESHMORPH_ADDON_DIR=${PROJECT_SOURCE_DIR}/addon;MESHMORPH_ARTIFACT_DIR=${PROJECT_BINARY_DIR}/artifacts")
+  endforeach()
+endif()
+
+# The same Blender tests in Blender 4.3 (Debian trixie in a debootstrap folder); see blender43.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/blender43.cmake OPTIONAL)
