@@ -1,0 +1,126 @@
+"""The baked morph as Blender data: a new object holding the metamesh, shape keys Basis (t = 0) and
+Target (t = 1), and a 0-1 "morph" control.
+
+The control is a custom property "morph" on the result object, keyframed 0 -> 1 over the scene's
+frame range with keyframe_insert (so the keys follow the user's interpolation preference and work
+with Blender 4.4+ slotted actions). Target's value is driven by it through the driver expression
+"morph", a simple expression that Blender evaluates without Python: the .blend plays and renders on
+a machine without the add-on and with Python auto-run off. Target's value is not keyframed itself: a
+driver overrides keys on the same property, so keys there would be dead; retime the morph on the
+"morph" channel instead.
+
+Only objects this module made (Object.meshmorph.role == "RESULT") are ever removed or replaced.
+"""
+
+import bpy
+import numpy as np
+
+CONTROL = "morph"
+CONTROL_PATH = f'["{CONTROL}"]'
+
+
+def result_name(source_name, target_name):
+    return f"{source_name} to {target_name} morph"
+
+
+def find_results(source, target):
+    """The results baked earlier from this source and target."""
+    return [obj for obj in bpy.data.objects
+            if obj.meshmorph.role == "RESULT" and obj.meshmorph.made_from_source == source
+            and obj.meshmorph.made_from_target == target]
+
+
+def remove_objects(objects):
+    """Removes objects the add-on made, with their mesh, shape-key action and action when nothing
+    else uses them."""
+    for obj in objects:
+        assert obj.meshmorph.role in {"RESULT", "PREVIEW"}, obj.name  # never the user's own objects
+        mesh = obj.data
+        action = obj.animation_data.action if obj.animation_data else None
+        bpy.data.objects.remove(obj)
+        if mesh is not None and mesh.users == 0:
+            key = mesh.shape_keys
+            key_action = key.animation_data.action if key and key.animation_data else None
+            bpy.data.meshes.remove(mesh)
+            if key_action is not None and key_action.users == 0:
+                bpy.data.actions.remove(key_action)
+        if action is not None and action.users == 0:
+            bpy.data.actions.remove(action)
+
+
+def new_mesh(name, vertices, faces):
+    """A triangle mesh from (N, 3) positions and (M, 3) faces, smooth shaded, without materials."""
+    vertices = np.ascontiguousarray(vertices, dtype=np.float32)
+    faces = np.ascontiguousarray(faces, dtype=np.int32)
+    mesh = bpy.data.meshes.new(name)
+    mesh.vertices.add(len(vertices))
+    mesh.vertices.foreach_set("co", vertices.ravel())
+    mesh.loops.add(faces.size)
+    mesh.loops.foreach_set("vertex_index", faces.ravel())
+    mesh.polygons.add(len(faces))
+    mesh.polygons.foreach_set("loop_start", np.arange(0, faces.size, 3, dtype=np.int32))
+    mesh.polygons.foreach_set("loop_total", np.full(len(faces), 3, dtype=np.int32))
+    mesh.update(calc_edges=True)
+    if hasattr(mesh, "shade_smooth"):  # Blender 4.1+
+        mesh.shade_smooth()
+    else:
+        mesh.polygons.foreach_set("use_smooth", np.ones(len(faces), dtype=bool))
+    return mesh
+
+
+def collection_for(context, obj):
+    """The first collection of obj that the scene shows and that can be edited, else the scene's."""
+    scene_collections = set(context.scene.collection.children_recursive)
+    for collection in obj.users_collection:
+        if collection in scene_collections and collection.library is None:
+            return collection
+    return context.scene.collection
+
+
+def _add_control(obj, key_block, frame_start, frame_end):
+    obj[CONTROL] = 0.0
+    obj.id_properties_ui(CONTROL).update(
+        min=0.0, max=1.0, soft_min=0.0, soft_max=1.0, default=0.0,
+        description="Morph from the source (0) to the target (1); drives the Target shape key")
+    for frame, value in ((frame_start, 0.0), (frame_end, 1.0)):
+        obj[CONTROL] = value
+        obj.keyframe_insert(data_path=CONTROL_PATH, frame=frame, group="meshmorph")
+    obj[CONTROL] = 0.0
+
+    driver = key_block.driver_add("value").driver
+    driver.type = "SCRIPTED"
+    variable = driver.variables.new()
+    variable.name = CONTROL
+    variable.type = "SINGLE_PROP"
+    variable.targets[0].id_type = "OBJECT"
+    variable.targets[0].id = obj
+    variable.targets[0].data_path = CONTROL_PATH
+    driver.expression = CONTROL
+    # Blender runs simple expressions without Python; anything else needs auto-run on the farm.
+    assert driver.is_simple_expression, driver.expression
+
+
+def build_result(context, source, target, faces, at_start, at_end, matrix, frame_start, frame_end):
+    """Makes the result object and replaces earlier results of the same source and target.
+
+    at_start / at_end are the metamesh positions at t = 0 and t = 1 in the result's own coordinates
+    and matrix its matrix_world (identity for world space, the source's for object space)."""
+    name = result_name(source.name, target.name)
+    mesh = new_mesh(name, at_start, faces)
+    remove_objects(find_results(source, target))
+
+    obj = bpy.data.objects.new(name, mesh)
+    obj.matrix_world = matrix
+    collection_for(context, source).objects.link(obj)
+    obj.meshmorph.role = "RESULT"
+    obj.meshmorph.made_from_source = source
+    obj.meshmorph.made_from_target = target
+
+    obj.shape_key_add(name="Basis", from_mix=False)
+    key_block = obj.shape_key_add(name="Target", from_mix=False)
+    key_block.data.foreach_set("co", np.ascontiguousarray(at_end, dtype=np.float32).ravel())
+    key_block.slider_min, key_block.slider_max = 0.0, 1.0
+    mesh.shape_keys.name = name
+    mesh.update()
+    _add_control(obj, key_block, frame_start, frame_end)
+    return obj

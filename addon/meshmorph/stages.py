@@ -1,0 +1,133 @@
+"""Stage previews (thesis §VI.4, Figure VI.21): for each input its simplified mesh, its sphere or disk
+map, and the map after the feature pairs are aligned, side by side with the pairs marked.
+
+The stages come from api.morph(..., stages=True) when the library offers it, otherwise from the
+separate calls (simplify, parameterize, align_features) that make the same stages. Everything made
+here has role "PREVIEW" and lives in one collection per source and target, replaced on each run.
+"""
+
+import inspect
+
+import bpy
+import numpy as np
+from mathutils import Vector
+
+from . import bake, bake_result
+
+SPACING = 3.0  # between previews, each fitted into a box of size 2
+MARKER_RADIUS = 0.05
+SIMPLIFIED_VERTICES = 1000
+COLORS = {"source": (0.80, 0.55, 0.35, 1.0), "target": (0.40, 0.65, 0.45, 1.0)}
+MARKER_COLOR = (0.9, 0.1, 0.1, 1.0)
+
+
+def collection_name(source_name, target_name):
+    return f"meshmorph stages: {source_name} to {target_name}"
+
+
+def compute_stages(job):
+    """{'source_simplified', 'source_map', 'source_aligned', 'target_...'}; each {'vertices', 'faces'}
+    (simplified also 'original_index'); *_simplified absent for disk inputs. map and aligned use the
+    input's vertex indexing."""
+    api = bake._load_api()
+    try:
+        if "stages" in inspect.signature(api.morph).parameters:
+            return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces,
+                             job.pairs, stages=True)["stages"]
+        inputs = {"source": (job.source_vertices, job.source_faces, [p[0] for p in job.pairs]),
+                  "target": (job.target_vertices, job.target_faces, [p[1] for p in job.pairs])}
+        stages, maps, domains = {}, {}, {}
+        for side, (V, F, features) in inputs.items():
+            report = api.info(V, F)
+            api.require_supported(report, side)
+            domains[side] = report["topology"]
+            if report["topology"] == "sphere":
+                small = api.simplify(V, F, min(SIMPLIFIED_VERTICES, len(V)), keep=features)
+                stages[f"{side}_simplified"] = {"vertices": small.vertices, "faces": small.faces,
+                                                "original_index": small.original_index}
+            maps[side], _ = api.parameterize(V, F)
+            stages[f"{side}_map"] = {"vertices": maps[side], "faces": F}
+        if domains["source"] != domains["target"]:
+            raise api.InvalidMeshError(f"the source is {domains['source']}-like but the target is "
+                                       f"{domains['target']}-like; both must be closed or both disk-like")
+        domain = domains["source"]
+        aligned = api.align_features(maps["source"], job.source_faces, maps["target"], job.target_faces, job.pairs,
+                                     domain=domain)
+        for side, (V, F, _) in inputs.items():
+            stages[f"{side}_aligned"] = {"vertices": aligned[side], "faces": F}
+        return stages
+    except (api.Error, ValueError) as error:
+        raise bake.BakeError(bake._named(str(error), job)) from error
+
+
+def _fitted(vertices):
+    """Centred and scaled into a box of size 2, for showing shapes of any size side by side."""
+    low, high = vertices.min(0), vertices.max(0)
+    size = float(np.max(high - low)) or 1.0
+    return (vertices - 0.5 * (low + high)) * (2.0 / size)
+
+
+def _octahedra(points, radius):
+    corners = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.float64)
+    faces = np.array([[0, 2, 4], [2, 1, 4], [1, 3, 4], [3, 0, 4], [2, 0, 5], [1, 2, 5], [3, 1, 5], [0, 3, 5]])
+    vertices = (points[:, None, :] + radius * corners[None]).reshape(-1, 3)
+    return vertices, (faces[None] + 6 * np.arange(len(points))[:, None, None]).reshape(-1, 3)
+
+
+def _preview(collection, name, vertices, faces, location, color, source, target):
+    obj = bpy.data.objects.new(name, bake_result.new_mesh(name, vertices, faces))
+    obj.location = location
+    obj.color = color
+    obj.meshmorph.role = "PREVIEW"
+    obj.meshmorph.made_from_source = source
+    obj.meshmorph.made_from_target = target
+    collection.objects.link(obj)
+    return obj
+
+
+def make_previews(context):
+    """Builds (or rebuilds) the stage collection of the scene's source and target: (collection, messages)."""
+    job = bake.prepare(context, check_frames=False)
+    stages = compute_stages(job)
+    source, target = bpy.data.objects[job.source_name], bpy.data.objects[job.target_name]
+
+    name = collection_name(source.name, target.name)
+    old = bpy.data.collections.get(name)
+    if old is not None:
+        bake_result.remove_objects([obj for obj in old.all_objects if obj.meshmorph.role == "PREVIEW"])
+        if not old.all_objects:  # never drop objects of the user's that were moved in
+            bpy.data.collections.remove(old)
+        else:
+            old.name = name + " (old)"
+    collection = bpy.data.collections.new(name)
+    context.scene.collection.children.link(collection)
+
+    # Beside the inputs, one row per input: simplified, map, aligned map.
+    right = max(max((obj.matrix_world @ Vector(corner)).x for corner in obj.bound_box)
+                for obj in (source, target))
+    for row, (side, obj, column) in enumerate((("source", source, 0), ("target", target, 1))):
+        features = np.array([pair[column] for pair in job.pairs])
+        for k, stage in enumerate(("simplified", "map", "aligned")):
+            data = stages.get(f"{side}_{stage}")
+            if data is None:
+                continue
+            vertices = np.asarray(data["vertices"], dtype=np.float64)
+            if stage == "simplified":
+                vertices = _fitted(vertices)
+                where = {int(i): n for n, i in enumerate(data["original_index"])}
+                marked = vertices[[where[i] for i in features if i in where]]
+            else:
+                marked = vertices[features]
+            location = (right + SPACING * (k + 1), 0.0, -SPACING * row)
+            title = f"{obj.name} {stage}"
+            preview = _preview(collection, title, vertices, data["faces"], location, COLORS[side], source, target)
+            markers = _preview(collection, f"{title} pairs", *_octahedra(marked, MARKER_RADIUS), location,
+                               MARKER_COLOR, source, target)
+            markers.parent = preview
+            markers.location = (0.0, 0.0, 0.0)
+            group = preview.vertex_groups.new(name="meshmorph pairs")
+            if stage == "simplified":
+                group.add([where[i] for i in features if i in where], 1.0, "REPLACE")
+            else:
+                group.add(features.tolist(), 1.0, "REPLACE")
+    return collection, job.messages + [("INFO", f"{name}: {len(collection.objects) // 2} previews")]
