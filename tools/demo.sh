@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
 # The demo command: installs, builds, and morphs cow into triceratops (Debian's libcgal-demo meshes,
 # the pairs of examples/cow_triceratops.json): on the CLI (info, param, morph with frames), then in
-# headless Blender, which saves a .blend with the morph as keyframed shape keys and renders a picture
-# of the aligned sphere maps and five frames of the morph.
+# headless Blender through the add-on itself (tools/demo_scene.py: import, scale to one size, pairs on
+# the source, meshmorph.bake and meshmorph.stage_previews), which saves a .blend with the baked morph
+# and renders a contact sheet of the aligned sphere maps and five frames of the baked result.
+#
+# MESHMORPH_NO_BUILD=1 skips setup and build and uses what build/ and addon/meshmorph/ already hold.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/demo}
 mkdir -p "$out"
 
-./tools/setup.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+if [[ ${MESHMORPH_NO_BUILD:-0} != 1 ]]; then
+  ./tools/setup.sh
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+  cmake --build build -j"$(nproc)"
+fi
 
 for mesh in cow triceratops; do
   ./build/native/meshmorph info ".cache/meshes/$mesh.off"
