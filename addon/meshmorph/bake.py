@@ -230,8 +230,11 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
     def _show(self, context):
         percent = int(100 * self._state["fraction"])
         stage = "cancelling" if self._cancel.is_set() else self._state["stage"]
-        context.window_manager.progress_update(percent)
         text = f"Baking morph {self._job.source_name} to {self._job.target_name}: {stage} {percent}%  (Esc to cancel)"
+        if text == getattr(self, "_shown", None):
+            return  # redraw only on news; the viewport may be slow to draw
+        self._shown = text
+        context.window_manager.progress_update(percent)
         if context.workspace is not None:
             context.workspace.status_text_set(text)
         elif context.area is not None:

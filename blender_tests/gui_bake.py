@@ -1,0 +1,144 @@
+"""The bake as an animator runs it, in Blender with a window (under xvfb-run): invoked from the 3D
+viewport it runs modally on a worker thread while the window keeps drawing, makes one result, undo
+removes it and redo brings it back; a cancelled bake creates nothing and leaves the undo stack usable.
+
+xvfb-run -a -s "-screen 0 1280x800x24" blender --factory-startup --python-exit-code 1 --python blender_tests/gui_bake.py
+"""
+
+import json
+import os
+import sys
+import time
+import traceback
+
+import bpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import support  # noqa: E402  (needs the path above)
+
+import meshmorph  # noqa: E402
+from meshmorph import api, bake  # noqa: E402
+
+PAIRS = json.loads((support.ADDON_DIR.parent / "examples" / "cow_triceratops.json").read_text())["pairs"]
+TIMEOUT = 120.0
+
+
+def view3d():
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == "VIEW_3D")
+    region = next(r for r in area.regions if r.type == "WINDOW")
+    return {"window": window, "area": area, "region": region}
+
+
+def results():
+    return [obj for obj in bpy.data.objects if obj.meshmorph.role == "RESULT"]
+
+
+def set_up():
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    objects = []
+    for name in ("cow", "triceratops"):
+        mesh = api.read_mesh(support.DATA_DIR / f"{name}.off")
+        data = bpy.data.meshes.new(name)
+        data.from_pydata(mesh.vertices.tolist(), [], mesh.faces.tolist())
+        obj = bpy.data.objects.new(name, data)
+        bpy.context.scene.collection.objects.link(obj)
+        objects.append(obj)
+    cow, triceratops = objects
+    bpy.context.scene.meshmorph.source = cow
+    cow.meshmorph.target = triceratops
+    for pair in PAIRS:
+        item = cow.meshmorph.pairs.add()
+        item.source_vertex, item.target_vertex, item.name = pair["source"], pair["target"], pair["name"]
+
+
+def wait_for(condition, what):
+    """Yields (keeps the event loop running) until condition() holds."""
+    start = time.monotonic()
+    while not condition():
+        if time.monotonic() - start > TIMEOUT:
+            raise AssertionError(f"timed out waiting for {what}")
+        yield 0.1
+
+
+def invoke_bake():
+    with bpy.context.temp_override(**view3d()):
+        return bpy.ops.meshmorph.bake("INVOKE_DEFAULT")
+
+
+def undo(kind="undo"):
+    with bpy.context.temp_override(**view3d()):
+        return getattr(bpy.ops.ed, kind)()
+
+
+def steps():
+    set_up()
+    with bpy.context.temp_override(**view3d()):
+        bpy.ops.ed.undo_push(message="meshmorph test: set up")
+    yield 0.2
+    objects = len(bpy.data.objects)
+
+    started = time.monotonic()
+    assert invoke_bake() == {"RUNNING_MODAL"}, "the bake did not run modally"
+    ticks = 0
+    for delay in wait_for(lambda: results(), "the modal bake's result"):
+        ticks += 1  # the event loop runs while the worker bakes
+        yield delay
+    print(f"gui: modal bake took {time.monotonic() - started:.1f} s over {ticks} ticks")
+    assert ticks >= 3, ticks
+    yield 0.3
+    assert len(results()) == 1 and results()[0].name == "cow to triceratops morph"
+    assert len(bpy.data.objects) == objects + 1
+
+    assert undo() == {"FINISHED"}
+    yield 0.2
+    assert not results(), "undo kept the result"
+    cow = bpy.data.objects["cow"]
+    assert cow.data.shape_keys is None and len(cow.meshmorph.pairs) == len(PAIRS)
+    assert undo("redo") == {"FINISHED"}
+    yield 0.2
+    assert len(results()) == 1, "redo did not bring the result back"
+    assert undo() == {"FINISHED"}
+    yield 0.2
+    assert not results()
+
+    # A cancelled bake (the worker's progress callback answers False, as after Esc) creates nothing.
+    run = bake.run
+    bake.run = lambda job, progress=None: run(job, lambda fraction, stage: progress(fraction, stage) and False)
+    try:
+        before = len(bpy.data.objects), len(bpy.data.meshes)
+        assert invoke_bake() == {"RUNNING_MODAL"}
+        modal_done = lambda: not any(op.bl_idname == "MESHMORPH_OT_bake" for op in view3d()["window"].modal_operators) \
+            if hasattr(bpy.types.Window, "modal_operators") else True
+        yield 2.0
+        for delay in wait_for(modal_done, "the cancelled bake to end"):
+            yield delay
+        assert (len(bpy.data.objects), len(bpy.data.meshes)) == before and not results()
+    finally:
+        bake.run = run
+    assert undo() == {"FINISHED"}  # the stack still works after the cancel
+    yield 0.2
+
+
+def main():
+    generator = steps()
+
+    def tick():
+        try:
+            return next(generator)
+        except StopIteration:
+            print("gui_bake: all checks passed", flush=True)
+            os._exit(0)
+        except Exception:  # a failed check ends Blender with status 1
+            traceback.print_exc()
+            print("gui_bake: FAILED", flush=True)
+            os._exit(1)
+
+    bpy.app.timers.register(tick, first_interval=1.0)
+
+
+if bpy.app.background:
+    raise SystemExit("gui_bake.py needs a window: run it under xvfb-run without -b")
+meshmorph.register()
+main()
