@@ -6,6 +6,7 @@ and no handler is added in background mode, where there is no viewport and no GP
 """
 
 import bpy
+from mathutils import Vector
 
 # Colours (RGBA, linear): warm for the source, cool for the target, the active pair and a pending pick stand out.
 SOURCE_COLOR = (1.0, 0.45, 0.05, 1.0)
@@ -128,6 +129,22 @@ def _with_alpha(color, alpha):
     return color[:3] + (color[3] * alpha,)
 
 
+def toward_viewer(point, rv3d, fraction=0.01):
+    """point moved a little toward the eye: a marker exactly on the surface would fight with it in the depth test
+    and show half hidden."""
+    if point is None:
+        return None
+    if rv3d.is_perspective:
+        eye = rv3d.view_matrix.inverted().translation
+        return point + (eye - point) * fraction
+    return point + (rv3d.view_rotation @ Vector((0.0, 0.0, 1.0))) * (fraction * rv3d.view_distance)
+
+
+def lifted(markers, pending, rv3d):
+    markers = [(n, toward_viewer(s, rv3d), toward_viewer(t, rv3d), a) for n, s, t, a in markers]
+    return markers, toward_viewer(pending, rv3d)
+
+
 def _draw_pass(markers, pending, region, alpha):
     import gpu
 
@@ -156,6 +173,7 @@ def draw_points_and_links():
     markers, pending = marker_layout(context)
     if not markers and pending is None:
         return
+    markers, pending = lifted(markers, pending, context.region_data)
     gpu.state.blend_set("ALPHA")
     gpu.state.depth_mask_set(False)
     try:

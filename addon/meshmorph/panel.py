@@ -4,6 +4,9 @@ under it with bl_parent_id = "MESHMORPH_PT_main"."""
 
 import bpy
 
+# Sidebar width (pixels at UI scale 1) from which each list row also shows its vertices.
+WIDE_SIDEBAR = 320
+
 
 class MESHMORPH_UL_pairs(bpy.types.UIList):
     """One row per pair: number, editable name, source vertex -> target vertex."""
@@ -14,14 +17,17 @@ class MESHMORPH_UL_pairs(bpy.types.UIList):
         if self.layout_type == "GRID":
             layout.label(text=str(index + 1))
             return
-        row = layout.row(align=True)
-        number = row.row()
-        number.ui_units_x = 1.2
+        # The number is the one the viewport markers show. In the default, narrow sidebar the row is for the
+        # name, the active pair's vertices are shown under the list; a wider sidebar shows them on every row.
+        wide = context.region is not None and context.region.width >= WIDE_SIDEBAR * context.preferences.system.ui_scale
+        row = layout.split(factor=0.6, align=True) if wide else layout.row(align=True)
+        name = row.row(align=True)
+        number = name.row()
+        number.ui_units_x = 1.0
         number.label(text=str(index + 1))
-        row.prop(item, "name", text="", emboss=False)
-        vertices = row.row()
-        vertices.alignment = "RIGHT"
-        vertices.label(text=f"{item.source_vertex} \u2192 {item.target_vertex}")
+        name.prop(item, "name", text="", emboss=False)
+        if wide:
+            row.label(text=f"{item.source_vertex} \u2192 {item.target_vertex}")
 
 
 class MESHMORPH_PT_main(bpy.types.Panel):
@@ -59,6 +65,8 @@ class MESHMORPH_PT_main(bpy.types.Panel):
         side.operator("meshmorph.pair_move", text="", icon="TRIA_DOWN").direction = "DOWN"
         side.separator()
         side.operator("meshmorph.pairs_clear", text="", icon="X")
+        if data.pairs:
+            MESHMORPH_PT_main.draw_active_pair(layout.box().column(align=True), source)
 
         tools = layout.column(align=True)
         tools.enabled = data.target is not None
@@ -69,6 +77,15 @@ class MESHMORPH_PT_main(bpy.types.Panel):
         files.operator("meshmorph.pairs_import", text="Import", icon="IMPORT")
         files.operator("meshmorph.pairs_export", text="Export", icon="EXPORT")
         layout.prop(props, "show_markers")
+
+    @staticmethod
+    def draw_active_pair(layout, source):
+        data = source.meshmorph
+        pair = data.pairs[min(data.active_pair, len(data.pairs) - 1)]
+        layout.prop(pair, "name", text="")
+        target_name = data.target.name if data.target else "the target"
+        layout.label(text=f"Source: vertex {pair.source_vertex} of {source.name}")
+        layout.label(text=f"Target: vertex {pair.target_vertex} of {target_name}")
 
 
 CLASSES = (MESHMORPH_UL_pairs, MESHMORPH_PT_main)

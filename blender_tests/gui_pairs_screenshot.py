@@ -1,0 +1,320 @@
+"""The Morph tab and the pair markers in a real Blender window (under xvfb-run): the real cow and triceratops with
+the demo's pairs, the sidebar on the Morph tab, screenshots with the markers off and on, and checks on the pictures:
+the markers' colours appear only when they are drawn, and the sidebar shows the panel. The picture with the markers
+is kept as $MESHMORPH_ARTIFACT_DIR/pairs_panel.png.
+
+Blender 3.4 to 4.4 have no Python API for a sidebar's tab, so the test turns the mouse wheel over the tab strip
+through the X server's XTest extension, as a user would; a newer Blender's Region.active_panel_category is used
+when it exists. The script drives the window from timers and ends Blender itself with the test's exit status
+(os._exit: an exception in a timer does not reach --python-exit-code).
+"""
+
+import ctypes
+import math
+import os
+import sys
+import tempfile
+import traceback
+
+import bpy
+import numpy as np
+from mathutils import Euler
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import support  # noqa: E402  (needs the path above)
+
+import meshmorph  # noqa: E402
+from meshmorph import markers, panel  # noqa: E402
+
+ARTIFACTS = os.environ.get("MESHMORPH_ARTIFACT_DIR") or tempfile.mkdtemp(prefix="meshmorph_gui_")
+EXAMPLE = support.ADDON_DIR.parent / "examples" / "cow_triceratops.json"
+WATCHDOG_SECONDS = 150
+DRAWS = {"main": 0}
+
+
+def finish(ok, message):
+    print(("PASS " if ok else "FAIL ") + message, flush=True)
+    os._exit(0 if ok else 1)
+
+
+# --- The scene -----------------------------------------------------------------------------------------------------
+
+def import_off(name, location, scale):
+    """A real mesh in Blender's axes (the files are Y up with the symmetry plane z = 0: (x, y, z) -> (z, x, y))."""
+    from meshmorph import api
+
+    mesh = api.read_mesh(support.DATA_DIR / f"{name}.off")
+    data = bpy.data.meshes.new(name)
+    data.from_pydata(mesh.vertices[:, [2, 0, 1]].tolist(), [], mesh.faces.tolist())
+    obj = bpy.data.objects.new(name, data)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.location, obj.scale = location, (scale, scale, scale)
+    return obj
+
+
+def count_panel_draws():
+    # Blender looks the draw function up on the class at each redraw; counting shows which tab the sidebar shows.
+    draw = panel.MESHMORPH_PT_main.draw
+
+    def counting_draw(self, context):
+        DRAWS["main"] += 1
+        draw(self, context)
+
+    panel.MESHMORPH_PT_main.draw = counting_draw
+
+
+def build_scene():
+    bpy.context.preferences.view.show_splash = False
+    meshmorph.register()
+    count_panel_draws()
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    # Side by side, both facing +Y (the front view's far side), so that the links run across.
+    cow = import_off("cow", (0.75, 0.0, 0.0), 1.0)
+    triceratops = import_off("triceratops", (-0.75, 0.0, 0.1), 0.065)
+    bpy.context.scene.meshmorph.source = cow
+    cow.meshmorph.target = triceratops
+    bpy.context.scene.meshmorph.show_markers = True
+    assert bpy.ops.meshmorph.pairs_import(filepath=str(EXAMPLE)) == {"FINISHED"}
+    assert bpy.ops.meshmorph.pairs_mirror() == {"FINISHED"}
+    cow.meshmorph.active_pair = 0
+    return cow, triceratops
+
+
+def view3d():
+    window = bpy.context.window_manager.windows[0]
+    area = next(a for a in window.screen.areas if a.type == "VIEW_3D")
+    regions = {r.type: r for r in area.regions}
+    return window, area, regions["WINDOW"], regions["UI"]
+
+
+def frame_objects():
+    window, area, region, _sidebar = view3d()
+    space = area.spaces.active
+    space.show_region_ui = True
+    space.overlay.show_floor = space.overlay.show_axis_x = space.overlay.show_axis_y = False
+    space.overlay.show_cursor = False
+    rv3d = space.region_3d
+    rv3d.view_perspective = "PERSP"
+    rv3d.view_rotation = Euler((math.radians(70), 0.0, math.radians(205))).to_quaternion()
+    with bpy.context.temp_override(window=window, area=area, region=region):
+        bpy.ops.view3d.view_all(center=False)
+
+
+def center_between_toolbar_and_sidebar():
+    """view_all centres on the whole region, part of which the sidebar covers: move the view so the objects sit
+    in the middle of the uncovered part. Needs a redraw after frame_objects (the view matrices)."""
+    from bpy_extras.view3d_utils import region_2d_to_location_3d
+
+    _window, area, region, sidebar = view3d()
+    toolbar = next(r for r in area.regions if r.type == "TOOLS")
+    rv3d = area.spaces.active.region_3d
+    left, right = toolbar.x + toolbar.width - region.x, sidebar.x - region.x
+    y = region.height / 2
+    here = region_2d_to_location_3d(region, rv3d, (region.width / 2, y), rv3d.view_location)
+    there = region_2d_to_location_3d(region, rv3d, ((left + right) / 2, y), rv3d.view_location)
+    rv3d.view_location += here - there
+    rv3d.view_distance *= 0.85
+
+
+# --- Real input to the sidebar's tab strip -------------------------------------------------------------------------
+
+class XTest:
+    """Pointer moves and wheel clicks through the X server, which Blender receives as a user's input."""
+
+    def __init__(self):
+        try:
+            self.xlib, self.xtst = ctypes.CDLL("libX11.so.6"), ctypes.CDLL("libXtst.so.6")
+        except OSError as error:
+            raise RuntimeError(f"the XTest library is missing ({error}): apt-get install libxtst6") from error
+        self.xlib.XOpenDisplay.restype = ctypes.c_void_p
+        self.xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+        self.xlib.XFlush.argtypes = [ctypes.c_void_p]
+        self.xlib.XDisplayHeight.argtypes = [ctypes.c_void_p, ctypes.c_int]
+        self.xtst.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                                                   ctypes.c_ulong]
+        self.xtst.XTestFakeButtonEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
+        self.display = self.xlib.XOpenDisplay(None)
+        if not self.display:
+            raise RuntimeError(f"cannot open the X display {os.environ.get('DISPLAY')!r}")
+        self.height = self.xlib.XDisplayHeight(self.display, 0)
+
+    def move(self, window, x, y):
+        """Moves the pointer to Blender's window coordinates (x, y), y up from the window's bottom."""
+        self.xtst.XTestFakeMotionEvent(self.display, -1, window.x + x, self.height - (window.y + y), 0)
+        self.xlib.XFlush(self.display)
+
+    def button(self, number, pressed):
+        self.xtst.XTestFakeButtonEvent(self.display, number, pressed, 0)
+        self.xlib.XFlush(self.display)
+
+    def wheel_down(self):
+        self.button(5, True)
+        self.button(5, False)
+
+
+def show_morph_tab(attempt):
+    window, _area, _region, sidebar = view3d()
+    if hasattr(sidebar, "active_panel_category"):  # Blender 4.5+
+        sidebar.active_panel_category = "Morph"
+        return
+    # Tabs stand at the sidebar's right edge; the wheel over them steps to the next tab, Morph is the last one.
+    scale = bpy.context.preferences.system.ui_scale
+    x = sidebar.x + sidebar.width - round(8 * scale)
+    y = sidebar.y + sidebar.height - round((60 + 25 * attempt) * scale)
+    xtest = XTest()
+    xtest.move(window, x, y)
+    for _ in range(8):
+        xtest.wheel_down()
+
+
+# --- Screenshots and what they must show ---------------------------------------------------------------------------
+
+def redraw_and_screenshot(path):
+    window, area, _region, _sidebar = view3d()
+    with bpy.context.temp_override(window=window, area=area):
+        bpy.ops.wm.redraw_timer(type="DRAW_WIN_SWAP", iterations=1)
+        result = bpy.ops.screen.screenshot(filepath=path)
+    assert result == {"FINISHED"} and os.path.isfile(path), (result, path)
+
+
+def load_pixels(path):
+    """(height, width, 3) floats 0..1 of a PNG, rows from the bottom as Blender's region coordinates."""
+    image = bpy.data.images.load(path)
+    try:
+        width, height = image.size
+        pixels = np.empty(width * height * image.channels, dtype=np.float32)
+        image.pixels.foreach_get(pixels)
+        return pixels.reshape(height, width, image.channels)[:, :, :3]
+    finally:
+        bpy.data.images.remove(image)
+
+
+def crop(pixels, region, inset=0):
+    return pixels[region.y + inset:region.y + region.height - inset, region.x + inset:region.x + region.width - inset]
+
+
+def color_mask(pixels, color, tolerance=0.12):
+    return np.all(np.abs(pixels - np.asarray(color[:3])) <= tolerance, axis=-1)
+
+
+def solid_cores(mask, radius=1):
+    """Pixels whose whole (2 radius + 1)-square neighbourhood is in mask: a marker's square point leaves a core, the
+    thin strokes of a label of the same colour do not."""
+    height, width = mask.shape
+    core = np.ones((height - 2 * radius, width - 2 * radius), dtype=bool)
+    for dy in range(2 * radius + 1):
+        for dx in range(2 * radius + 1):
+            core &= mask[dy:dy + height - 2 * radius, dx:dx + width - 2 * radius]
+    return int(np.count_nonzero(core))
+
+
+def marker_counts(pixels, view, sidebar):
+    """Core pixels of square points in the source and target marker colours, in the viewport left of the sidebar."""
+    viewport = crop(pixels, view)[:, :max(sidebar.x - view.x, 1)]
+    return tuple(solid_cores(color_mask(viewport, color)) for color in (markers.SOURCE_COLOR, markers.TARGET_COLOR))
+
+
+def check_pictures(without_path, with_path):
+    _window, _area, view, sidebar = view3d()
+    without, with_markers = load_pixels(without_path), load_pixels(with_path)
+    failures = []
+    off, on = marker_counts(without, view, sidebar), marker_counts(with_markers, view, sidebar)
+    print(f"marker point pixels (source, target): markers off {off}, on {on}", flush=True)
+    for side, before, after in zip(("source", "target"), off, on):
+        # A visible 9-pixel point leaves 49 core pixels; labels in the same colour leave none.
+        if after < 60 or after < 10 * max(before, 1):
+            failures.append(f"the {side} markers are not in the picture ({before} pixels of their colour without "
+                            f"markers, {after} with)")
+    bar = crop(with_markers, sidebar, inset=4)
+    distinct = len(np.unique((bar * 255).astype(np.uint8).reshape(-1, 3), axis=0))
+    print(f"sidebar {sidebar.width}x{sidebar.height}: brightness spread {bar.std():.3f}, {distinct} colours", flush=True)
+    if bar.std() < 0.03 or distinct < 20:
+        failures.append("the sidebar is blank")
+    return failures
+
+
+# --- The steps, one timer tick each --------------------------------------------------------------------------------
+
+class Run:
+    def __init__(self):
+        self.steps = [self.frame, self.center, self.switch_tab, self.wait_for_tab, self.markers_off, self.shot_without,
+                      self.markers_on, self.shot_with, self.check]
+        self.attempt = 0
+        self.draws_before = 0
+        self.without = os.path.join(ARTIFACTS, "pairs_panel_no_markers.png")
+        self.with_markers = os.path.join(ARTIFACTS, "pairs_panel.png")
+
+    def tick(self):
+        try:
+            delay = self.steps[0]()
+        except Exception:  # noqa: BLE001 (any failure ends the test with its traceback and status 1)
+            traceback.print_exc()
+            finish(False, f"step {self.steps[0].__name__} raised")
+        if delay is None:
+            self.steps.pop(0)
+            delay = 0.3
+        return delay
+
+    def frame(self):
+        frame_objects()
+
+    def center(self):
+        center_between_toolbar_and_sidebar()
+
+    def switch_tab(self):
+        self.draws_before = DRAWS["main"]
+        show_morph_tab(self.attempt)
+
+    def wait_for_tab(self):
+        if DRAWS["main"] > self.draws_before:
+            print(f"Morph tab shown (panel drawn {DRAWS['main']} times)", flush=True)
+            return None
+        self.attempt += 1
+        if self.attempt > 6:
+            finish(False, "the sidebar does not show the Morph tab (MESHMORPH_PT_main never drawn)")
+        show_morph_tab(self.attempt)
+        return 0.5
+
+    def markers_off(self):
+        bpy.context.scene.meshmorph.show_markers = False
+        view3d()[1].tag_redraw()
+
+    def shot_without(self):
+        redraw_and_screenshot(self.without)
+
+    def markers_on(self):
+        bpy.context.scene.meshmorph.show_markers = True
+        view3d()[1].tag_redraw()
+
+    def shot_with(self):
+        redraw_and_screenshot(self.with_markers)
+
+    def check(self):
+        failures = check_pictures(self.without, self.with_markers)
+        if DRAWS["main"] == 0:
+            failures.append("the Morph panel was never drawn")
+        if markers.handler_count() != 2:
+            failures.append(f"{markers.handler_count()} marker draw handlers, expected 2")
+        finish(not failures, "; ".join(failures) or f"screenshot with pair markers and the Morph tab: {self.with_markers}")
+
+
+def watchdog():
+    finish(False, f"no result after {WATCHDOG_SECONDS} s")
+
+
+def main():
+    os.makedirs(ARTIFACTS, exist_ok=True)
+    if bpy.app.background:
+        finish(False, "this test needs a window: run it under xvfb-run without -b")
+    try:
+        build_scene()
+    except Exception:  # noqa: BLE001
+        traceback.print_exc()
+        finish(False, "setting up the scene failed")
+    run = Run()
+    bpy.app.timers.register(run.tick, first_interval=1.0)
+    bpy.app.timers.register(watchdog, first_interval=WATCHDOG_SECONDS)
+
+
+main()
