@@ -1,15 +1,14 @@
 """The Morph tab and the pair markers in a real Blender window (under xvfb-run): the real cow and triceratops with
 the demo's pairs, the sidebar on the Morph tab, screenshots with the markers off and on, and checks on the pictures:
-the markers' colours appear only when they are drawn, and the sidebar shows the panel. The picture with the markers
+the marker points appear only when they are drawn, and the sidebar shows the panel. The picture with the markers
 is kept as $MESHMORPH_ARTIFACT_DIR/pairs_panel.png.
 
 Blender 3.4 to 4.4 have no Python API for a sidebar's tab, so the test turns the mouse wheel over the tab strip
-through the X server's XTest extension, as a user would; a newer Blender's Region.active_panel_category is used
-when it exists. The script drives the window from timers and ends Blender itself with the test's exit status
-(os._exit: an exception in a timer does not reach --python-exit-code).
+through the X server's XTest extension (xinput.py), as a user would; a newer Blender's
+Region.active_panel_category is used when it exists. The script drives the window from timers and ends Blender
+itself with the test's exit status (os._exit: an exception in a timer does not reach --python-exit-code).
 """
 
-import ctypes
 import math
 import os
 import sys
@@ -22,6 +21,7 @@ from mathutils import Euler
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import support  # noqa: E402  (needs the path above)
+from xinput import WHEEL_DOWN, xtest  # noqa: E402
 
 import meshmorph  # noqa: E402
 from meshmorph import markers, panel  # noqa: E402
@@ -119,40 +119,6 @@ def center_between_toolbar_and_sidebar():
 
 # --- Real input to the sidebar's tab strip -------------------------------------------------------------------------
 
-class XTest:
-    """Pointer moves and wheel clicks through the X server, which Blender receives as a user's input."""
-
-    def __init__(self):
-        try:
-            self.xlib, self.xtst = ctypes.CDLL("libX11.so.6"), ctypes.CDLL("libXtst.so.6")
-        except OSError as error:
-            raise RuntimeError(f"the XTest library is missing ({error}): apt-get install libxtst6") from error
-        self.xlib.XOpenDisplay.restype = ctypes.c_void_p
-        self.xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
-        self.xlib.XFlush.argtypes = [ctypes.c_void_p]
-        self.xlib.XDisplayHeight.argtypes = [ctypes.c_void_p, ctypes.c_int]
-        self.xtst.XTestFakeMotionEvent.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_int, ctypes.c_int,
-                                                   ctypes.c_ulong]
-        self.xtst.XTestFakeButtonEvent.argtypes = [ctypes.c_void_p, ctypes.c_uint, ctypes.c_int, ctypes.c_ulong]
-        self.display = self.xlib.XOpenDisplay(None)
-        if not self.display:
-            raise RuntimeError(f"cannot open the X display {os.environ.get('DISPLAY')!r}")
-        self.height = self.xlib.XDisplayHeight(self.display, 0)
-
-    def move(self, window, x, y):
-        """Moves the pointer to Blender's window coordinates (x, y), y up from the window's bottom."""
-        self.xtst.XTestFakeMotionEvent(self.display, -1, window.x + x, self.height - (window.y + y), 0)
-        self.xlib.XFlush(self.display)
-
-    def button(self, number, pressed):
-        self.xtst.XTestFakeButtonEvent(self.display, number, pressed, 0)
-        self.xlib.XFlush(self.display)
-
-    def wheel_down(self):
-        self.button(5, True)
-        self.button(5, False)
-
-
 def show_morph_tab(attempt):
     window, _area, _region, sidebar = view3d()
     if hasattr(sidebar, "active_panel_category"):  # Blender 4.5+
@@ -162,10 +128,9 @@ def show_morph_tab(attempt):
     scale = bpy.context.preferences.system.ui_scale
     x = sidebar.x + sidebar.width - round(8 * scale)
     y = sidebar.y + sidebar.height - round((60 + 25 * attempt) * scale)
-    xtest = XTest()
-    xtest.move(window, x, y)
+    xtest().move(window, x, y)
     for _ in range(8):
-        xtest.wheel_down()
+        xtest().click(WHEEL_DOWN)
 
 
 # --- Screenshots and what they must show ---------------------------------------------------------------------------
@@ -228,7 +193,8 @@ def check_pictures(without_path, with_path):
                             f"markers, {after} with)")
     bar = crop(with_markers, sidebar, inset=4)
     distinct = len(np.unique((bar * 255).astype(np.uint8).reshape(-1, 3), axis=0))
-    print(f"sidebar {sidebar.width}x{sidebar.height}: brightness spread {bar.std():.3f}, {distinct} colours", flush=True)
+    print(f"sidebar {sidebar.width}x{sidebar.height}: brightness spread {bar.std():.3f}, {distinct} colours",
+          flush=True)
     if bar.std() < 0.03 or distinct < 20:
         failures.append("the sidebar is blank")
     return failures
@@ -296,7 +262,8 @@ class Run:
             failures.append("the Morph panel was never drawn")
         if markers.handler_count() != 2:
             failures.append(f"{markers.handler_count()} marker draw handlers, expected 2")
-        finish(not failures, "; ".join(failures) or f"screenshot with pair markers and the Morph tab: {self.with_markers}")
+        finish(not failures,
+               "; ".join(failures) or f"screenshot with pair markers and the Morph tab: {self.with_markers}")
 
 
 def watchdog():

@@ -10,7 +10,7 @@ import tempfile
 import bmesh
 import bpy
 import numpy as np
-from mathutils import Euler, Vector
+from mathutils import Euler
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import support  # noqa: E402  (needs the path above)
@@ -217,8 +217,8 @@ BAD_FILES = {
     "shape.json": ('{"source": 1, "target": 2}', ["shape.json", 'expected {"pairs"']),
     "negative.json": ('{"pairs": [{"source": 1, "target": -2}]}', ["negative.json", "pair 1", "vertex index"]),
     "range_target.json": ('{"pairs": [{"source": 1, "target": 2}, {"source": 2, "target": 99999, "name": "tail"}]}',
-                          ["range_target.json", "pair 2 ('tail')", "target vertex 99999 does not exist on 'triceratops'",
-                           "it has 2832 vertices"]),
+                          ["range_target.json", "pair 2 ('tail')",
+                           "target vertex 99999 does not exist on 'triceratops'", "it has 2832 vertices"]),
     "range_source.json": ('{"pairs": [{"source": 2904, "target": 2}]}',
                           ["source vertex 2904 does not exist on 'cow'", "it has 2904 vertices"]),
     "twice.json": ('{"pairs": [{"source": 1, "target": 2}, {"source": 1, "target": 3}]}',

@@ -108,7 +108,8 @@ def check_free(source, target, source_vertex, target_vertex):
         k = pair_using(source, side, vertex)
         if k is not None:
             name = source.meshmorph.pairs[k].name
-            raise Refusal(f"'{obj.name}': vertex {vertex} is already in pair {k + 1}" + (f" ({name!r})" if name else ""))
+            label = f"pair {k + 1}" + (f" ({name!r})" if name else "")
+            raise Refusal(f"'{obj.name}': vertex {vertex} is already in {label}")
 
 
 # --- Changing the pairs --------------------------------------------------------------------------------------------
@@ -251,8 +252,9 @@ class MESHMORPH_OT_pairs_mirror(bpy.types.Operator):
         tag_redraw(context)
         for k, reason in result.skipped:
             print(f"meshmorph: mirror: pair {k + 1} ({pairs[k]['name']}): {reason}")
-        self.report({"INFO"}, f"'{source.name}': {len(result.added)} mirrored pair{'s' if len(result.added) != 1 else ''} "
-                              f"added, {len(result.skipped)} skipped" + self.skip_summary(result.skipped))
+        added = len(result.added)
+        self.report({"INFO"}, f"'{source.name}': {added} mirrored pair{'s' if added != 1 else ''} added, "
+                              f"{len(result.skipped)} skipped" + self.skip_summary(result.skipped))
         return {"FINISHED"}
 
     @staticmethod

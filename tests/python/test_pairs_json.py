@@ -57,7 +57,8 @@ def test_name_is_optional():
     ('[{"source": 1, "target": 2}]', 'expected {"pairs"'),
     ('{"pairs": {"source": 1}}', 'expected {"pairs"'),
     ('{"pairs": [7]}', "pair 1: expected an object"),
-    ('{"pairs": [{"source": 1, "target": 2}, {"target": 2, "name": "hoof"}]}', "pair 2 ('hoof'): \"source\" vertex index is missing"),
+    ('{"pairs": [{"source": 1, "target": 2}, {"target": 2, "name": "hoof"}]}',
+     "pair 2 ('hoof'): \"source\" vertex index is missing"),
     ('{"pairs": [{"source": 1, "target": -4}]}', "pair 1: \"target\" must be a vertex index (an integer >= 0), not -4"),
     ('{"pairs": [{"source": 1.5, "target": 2}]}', "not 1.5"),
     ('{"pairs": [{"source": true, "target": 2}]}', "not True"),
@@ -194,9 +195,9 @@ def test_mirror_on_the_real_cow_and_triceratops(data_dir):
     reasons = {pairs[k]["name"]: reason for k, reason in result.skipped}
     # Snout and tail lie on the symmetry plane, the feet come in left/right couples already; the one horn picked
     # gains its twin on the other side of the head.
-    assert reasons == {"snout": "on the symmetry plane", "tail": "on the symmetry plane",
-                       "front right foot": "its mirror is already paired", "front left foot": "its mirror is already paired",
-                       "hind right foot": "its mirror is already paired", "hind left foot": "its mirror is already paired"}
+    paired = "its mirror is already paired"
+    assert reasons == {"snout": "on the symmetry plane", "tail": "on the symmetry plane", "front right foot": paired,
+                       "front left foot": paired, "hind right foot": paired, "hind left foot": paired}
     assert [result.pairs[k]["name"] for k in result.added] == ["horn (mirror)"]
     horn, twin = pairs[-1], result.pairs[-1]
     assert cow[twin["source"]][0] * cow[horn["source"]][0] < 0 and triceratops[twin["target"]][0] > 0
