@@ -238,7 +238,9 @@ class Run:
             return None
         self.attempt += 1
         if self.attempt > 6:
-            finish(False, "the sidebar does not show the Morph tab (MESHMORPH_PT_main never drawn)")
+            failed = os.path.join(ARTIFACTS, "pairs_panel_failed.png")
+            redraw_and_screenshot(failed)
+            finish(False, f"the sidebar does not show the Morph tab (MESHMORPH_PT_main never drawn): see {failed}")
         show_morph_tab(self.attempt)
         return 0.5
 

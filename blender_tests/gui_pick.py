@@ -1,6 +1,7 @@
 """The pick tool in a real Blender window (under xvfb-run), driven by real clicks (xinput.py): a click on the cow
 then on the triceratops makes a pair of the vertices under the pointer, a click on empty space changes nothing,
-right clicks take back the half-picked source and then the pair, Esc ends the tool (later clicks do nothing).
+right clicks take back the half-picked source and then the pair, Esc ends the tool, the session is one undo step,
+and later clicks pick nothing.
 
 Ends Blender itself with the test's exit status (os._exit: an exception in a timer does not reach
 --python-exit-code)."""
@@ -137,7 +138,8 @@ class Run:
                       self.check_miss, self.click_target, self.check_pair, self.click_second_source,
                       self.check_second_pending, self.right_click, self.check_dropped, self.right_click,
                       self.check_removed, self.click_source, self.check_pending, self.click_target, self.check_pair,
-                      self.escape, self.click_second_source, self.check_ended]
+                      self.escape, self.undo, self.check_undone, self.redo, self.check_redone,
+                      self.click_second_source, self.check_ended]
 
     def tick(self):
         step = self.steps.pop(0)
@@ -168,6 +170,7 @@ class Run:
     def start(self):
         window, area, region = view3d()
         with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
+            bpy.ops.ed.undo_push(message="Scene made by the test")  # else undo would go back to the empty file
             result = bpy.ops.meshmorph.pick_pairs("INVOKE_DEFAULT")
         assert result == {"RUNNING_MODAL"}, result
 
@@ -213,6 +216,25 @@ class Run:
 
     def escape(self):
         xtest().key("Escape")
+
+    def undo(self):
+        self.history("undo")
+
+    def redo(self):
+        self.history("redo")
+
+    def history(self, step):
+        window, area, region = view3d()
+        with bpy.context.temp_override(window=window, screen=window.screen, area=area, region=region):
+            result = getattr(bpy.ops.ed, step)()
+        assert result == {"FINISHED"}, (step, result)
+
+    def check_undone(self):
+        # The whole pick session is one undo step.
+        assert pairs() == [], f"undo after the pick tool left {pairs()}"
+
+    def check_redone(self):
+        assert pairs() == [self.picked_pair], pairs()
 
     def check_ended(self):
         assert pick.PENDING == {}, f"a click after Esc still picked: {pick.PENDING}"

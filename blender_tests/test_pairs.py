@@ -281,6 +281,15 @@ def test_markers_add_no_handler_in_background_and_follow_transforms():
     assert (source_point - cow.matrix_world @ cow.data.vertices[1156].co).length < 1e-6
     assert (target_point - triceratops.matrix_world @ triceratops.data.vertices[409].co).length < 1e-6
     assert (source_point - cow.data.vertices[1156].co).length > 1  # world space, not object space
+    # In Edit Mode the markers follow the edit mesh, which obj.data does not show until it is written back.
+    edit_both(cow, triceratops)
+    bm = bmesh.from_edit_mesh(cow.data)
+    bm.verts.ensure_lookup_table()
+    bm.verts[1156].co.z += 0.5
+    bmesh.update_edit_mesh(cow.data)
+    moved = markers.marker_layout(bpy.context)[0][0][1]
+    assert abs((moved - source_point).z - 1.0) < 1e-6, (moved, source_point)  # 0.5 up, scaled by 2
+    bpy.ops.object.mode_set(mode="OBJECT")
     # A pair past the end of an edited mesh has no marker instead of an error.
     meshmorph.pairs_ops.add_pair(cow, 99999, 1, "stale")
     assert markers.marker_layout(bpy.context)[0][-1][1] is None
