@@ -21,7 +21,7 @@ from mathutils import Euler
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import support  # noqa: E402  (needs the path above)
-from xinput import WHEEL_DOWN, xtest  # noqa: E402
+from xinput import BUTTON_LEFT, WHEEL_DOWN, xtest  # noqa: E402
 
 import meshmorph  # noqa: E402
 from meshmorph import markers, panel  # noqa: E402
@@ -78,6 +78,8 @@ def build_scene():
     assert bpy.ops.meshmorph.pairs_import(filepath=str(EXAMPLE)) == {"FINISHED"}
     assert bpy.ops.meshmorph.pairs_mirror() == {"FINISHED"}
     cow.meshmorph.active_pair = 0
+    # Opened now, so that its place is laid out when the first timer step reads it.
+    view3d()[1].spaces.active.show_region_ui = True
     return cow, triceratops
 
 
@@ -91,7 +93,6 @@ def view3d():
 def frame_objects():
     window, area, region, _sidebar = view3d()
     space = area.spaces.active
-    space.show_region_ui = True
     space.overlay.show_floor = space.overlay.show_axis_x = space.overlay.show_axis_y = False
     space.overlay.show_cursor = False
     rv3d = space.region_3d
@@ -114,10 +115,32 @@ def center_between_toolbar_and_sidebar():
     here = region_2d_to_location_3d(region, rv3d, (region.width / 2, y), rv3d.view_location)
     there = region_2d_to_location_3d(region, rv3d, ((left + right) / 2, y), rv3d.view_location)
     rv3d.view_location += here - there
-    rv3d.view_distance *= 0.85
+    rv3d.view_distance *= 0.95
 
 
 # --- Real input to the sidebar's tab strip -------------------------------------------------------------------------
+
+class SidebarDrag:
+    """Drags the sidebar's left edge outwards by pixels, over several timer ticks, as a user widens it to read
+    the pair list's vertex columns."""
+
+    def __init__(self, pixels, moves=4):
+        self.pixels, self.moves = pixels, moves
+
+    def edge(self):
+        window, _area, _region, sidebar = view3d()
+        # The region's edge zone starts a few pixels inside it, where its panels begin; low down, below the
+        # panels, since a button under the pointer takes the press.
+        return window, sidebar.x + 10, sidebar.y + 12
+
+    def steps(self):
+        window, x, y = self.edge()
+        yield lambda: xtest().move(window, x, y)
+        yield lambda: xtest().button(BUTTON_LEFT, True)
+        for k in range(1, self.moves + 1):
+            yield lambda k=k: xtest().move(window, x - self.pixels * k // self.moves, y)
+        yield lambda: xtest().button(BUTTON_LEFT, False)
+
 
 def show_morph_tab(attempt):
     window, _area, _region, sidebar = view3d()
@@ -204,8 +227,10 @@ def check_pictures(without_path, with_path):
 
 class Run:
     def __init__(self):
-        self.steps = [self.frame, self.center, self.switch_tab, self.wait_for_tab, self.markers_off, self.shot_without,
-                      self.markers_on, self.shot_with, self.check]
+        # The sidebar is widened once the window has settled (a drag in the first second does nothing), then the
+        # view is framed for the space left.
+        self.steps = [self.switch_tab, self.wait_for_tab, self.widen, self.frame, self.center, self.markers_off,
+                      self.shot_without, self.markers_on, self.shot_with, self.check]
         self.attempt = 0
         self.draws_before = 0
         self.without = os.path.join(ARTIFACTS, "pairs_panel_no_markers.png")
@@ -224,6 +249,12 @@ class Run:
 
     def frame(self):
         frame_objects()
+
+    def widen(self):
+        # Runs the drag's steps one per tick in place of this one.
+        width = view3d()[3].width
+        self.steps[1:1] = list(SidebarDrag(130).steps()) + [lambda: print(
+            f"sidebar widened from {width} to {view3d()[3].width} pixels", flush=True)]
 
     def center(self):
         center_between_toolbar_and_sidebar()

@@ -37,10 +37,15 @@ class XTest:
         self.xtst.XTestFakeMotionEvent(self.display, -1, round(window.x + x), round(self.height - (window.y + y)), 0)
         self.xlib.XFlush(self.display)
 
-    def click(self, button=BUTTON_LEFT):
-        for pressed in (True, False):
-            self.xtst.XTestFakeButtonEvent(self.display, button, pressed, 0)
+    def button(self, button, pressed):
+        """Presses or releases a button; a drag is press, moves and release, each in its own timer tick (sent at
+        once, Blender takes them for a click before it sees the region edge under the pointer)."""
+        self.xtst.XTestFakeButtonEvent(self.display, button, pressed, 0)
         self.xlib.XFlush(self.display)
+
+    def click(self, button=BUTTON_LEFT):
+        self.button(button, True)
+        self.button(button, False)
 
     def key(self, name):
         """Presses and releases the key of an X keysym name ("Escape", "Return")."""
