@@ -7,6 +7,7 @@ xvfb-run -a -s "-screen 0 1280x800x24" blender --factory-startup --python-exit-c
 
 import json
 import os
+import pathlib
 import sys
 import time
 import traceback
@@ -19,7 +20,8 @@ import support  # noqa: E402  (needs the path above)
 import meshmorph  # noqa: E402
 from meshmorph import api, bake  # noqa: E402
 
-PAIRS = json.loads((support.ADDON_DIR.parent / "examples" / "cow_triceratops.json").read_text())["pairs"]
+EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "cow_triceratops.json"
+PAIRS = json.loads(EXAMPLE.read_text())["pairs"]
 TIMEOUT = 120.0
 
 

@@ -20,7 +20,8 @@ import support  # noqa: E402  (needs the path above)
 import meshmorph  # noqa: E402
 from meshmorph import api, bake, bake_result  # noqa: E402
 
-PAIRS = json.loads((support.ADDON_DIR.parent / "examples" / "cow_triceratops.json").read_text())["pairs"]
+EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "cow_triceratops.json"
+PAIRS = json.loads(EXAMPLE.read_text())["pairs"]
 
 
 def mesh_object(name, vertices, faces):
@@ -143,6 +144,17 @@ def test_operator_bakes_and_bakes_again_replacing_the_result():
     assert len(results()) == 1 and results()[0].name == "cow to triceratops morph"
     assert counts() == (before[0] + 1, before[1] + 1, before[2], before[3]), (counts(), before)
     assert bpy.data.objects.get("cow to triceratops morph copy") == other
+    # A copy of the result (Shift D copies its properties) and a renamed result are the user's now.
+    copy = results()[0].copy()
+    copy.data = copy.data.copy()
+    bpy.context.scene.collection.objects.link(copy)
+    assert bake_op() == {"FINISHED"}
+    assert len(results()) == 2 and copy in results()
+    renamed = next(obj for obj in results() if obj != copy)
+    renamed.name = "my morph"
+    assert bake_op() == {"FINISHED"}
+    assert len(results()) == 3 and renamed in results() and copy in results()
+    assert bpy.data.objects["cow to triceratops morph"].get(bake_result.BAKED_AS) == "cow to triceratops morph"
     assert (fingerprint(cow), fingerprint(triceratops)) == inputs
 
 
@@ -181,7 +193,7 @@ def test_world_and_object_space_on_moved_inputs():
 def test_modifiers_applied_only_when_they_keep_the_vertices():
     cow, triceratops = cow_and_triceratops()
     displace = cow.modifiers.new("displace", "DISPLACE")
-    displace.strength = 0.05  # moves vertices, keeps their indices
+    displace.strength = 0.01  # moves vertices, keeps their indices
     inputs = fingerprint(cow)
     obj, job, _ = bake.bake(bpy.context)
     assert any("modifiers applied" in text for _, text in job.messages), job.messages

@@ -3,6 +3,7 @@ with the baked morph and the pairs on the source; a bad argument is exit status 
 
 import json
 import os
+import pathlib
 import subprocess
 import sys
 import tempfile
@@ -17,7 +18,7 @@ import meshmorph  # noqa: E402
 from meshmorph import api  # noqa: E402
 
 BATCH = support.ADDON_DIR / "meshmorph" / "batch.py"
-PAIRS_FILE = support.ADDON_DIR.parent / "examples" / "cow_triceratops.json"
+PAIRS_FILE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "cow_triceratops.json"
 PAIRS = json.loads(PAIRS_FILE.read_text())["pairs"]
 COW, TRICERATOPS = (str(support.DATA_DIR / f"{name}.off") for name in ("cow", "triceratops"))
 
@@ -118,7 +119,8 @@ def test_bad_arguments_are_one_line_and_exit_status_1():
             (("--source", COW, "--target", TRICERATOPS, "--pairs", os.path.join(folder, "no.json"), "--out", out),
              "no.json"),
             (("--source", COW, "--target", TRICERATOPS, "--pairs", duplicate, "--out", out), "vertex 1"),
-            (("--source", torus, "--target", TRICERATOPS, "--pairs", first_vertices, "--out", out), "3torus: unsupported"),
+            (("--source", torus, "--target", TRICERATOPS, "--pairs", first_vertices, "--out", out),
+             "3torus: unsupported"),
             (("--source", COW, "--target", TRICERATOPS, "--pairs", PAIRS_FILE, "--out", folder + "/x.txt"), ".blend"),
         ]
         for arguments, words in cases:

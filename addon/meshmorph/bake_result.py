@@ -23,11 +23,15 @@ def result_name(source_name, target_name):
     return f"{source_name} to {target_name} morph"
 
 
+BAKED_AS = "meshmorph_baked_as"  # the result's name when baked: copies (Shift D) and renamed ones differ
+
+
 def find_results(source, target):
-    """The results baked earlier from this source and target."""
+    """The results baked earlier from this source and target. A copy of a result (its properties copied
+    with it) or a result the user renamed is the user's own now, and is never replaced."""
     return [obj for obj in bpy.data.objects
             if obj.meshmorph.role == "RESULT" and obj.meshmorph.made_from_source == source
-            and obj.meshmorph.made_from_target == target]
+            and obj.meshmorph.made_from_target == target and obj.get(BAKED_AS) == obj.name]
 
 
 def remove_objects(objects):
@@ -86,6 +90,7 @@ def _add_control(obj, key_block, frame_start, frame_end):
         obj[CONTROL] = value
         obj.keyframe_insert(data_path=CONTROL_PATH, frame=frame, group="meshmorph")
     obj[CONTROL] = 0.0
+    obj.property_overridable_library_set(CONTROL_PATH, True)  # animatable where the result is linked
 
     driver = key_block.driver_add("value").driver
     driver.type = "SCRIPTED"
@@ -115,6 +120,7 @@ def build_result(context, source, target, faces, at_start, at_end, matrix, frame
     obj.meshmorph.role = "RESULT"
     obj.meshmorph.made_from_source = source
     obj.meshmorph.made_from_target = target
+    obj[BAKED_AS] = obj.name
 
     obj.shape_key_add(name="Basis", from_mix=False)
     key_block = obj.shape_key_add(name="Target", from_mix=False)
