@@ -30,6 +30,11 @@ set(MESHMORPH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.cache/meshes" CACHE PATH "F
 
 add_subdirectory(native)
 
+# The add-on zip for Blender 3.x and 4.2+ (target meshmorph_addon_zip, in all).
+if(MESHMORPH_PYTHON)
+  include(cmake/addon_zip.cmake)
+endif()
+
 if(MESHMORPH_TESTS)
   enable_testing()
   add_subdirectory(tests)
