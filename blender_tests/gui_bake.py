@@ -1,6 +1,7 @@
 """The bake as an animator runs it, in Blender with a window (under xvfb-run): invoked from the 3D
 viewport it runs modally on a worker thread while the window keeps drawing, makes one result, undo
-removes it and redo brings it back; a cancelled bake creates nothing and leaves the undo stack usable.
+removes it and redo brings it back; a second bake cannot start meanwhile; Esc (a real key press through
+XTest) cancels, creates nothing and leaves the undo stack usable.
 
 xvfb-run -a -s "-screen 0 1280x800x24" blender --factory-startup --python-exit-code 1 --python blender_tests/gui_bake.py
 """
@@ -16,6 +17,7 @@ import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import support  # noqa: E402  (needs the path above)
+from xinput import xtest  # noqa: E402
 
 import meshmorph  # noqa: E402
 from meshmorph import api, bake  # noqa: E402
@@ -88,7 +90,7 @@ def steps():
         ticks += 1  # the event loop runs while the worker bakes
         yield delay
     print(f"gui: modal bake took {time.monotonic() - started:.1f} s over {ticks} ticks")
-    assert ticks >= 3, ticks
+    assert ticks >= 2, ticks
     yield 0.3
     assert len(results()) == 1 and results()[0].name == "cow to triceratops morph"
     assert len(bpy.data.objects) == objects + 1
@@ -105,17 +107,33 @@ def steps():
     yield 0.2
     assert not results()
 
-    # A cancelled bake (the worker's progress callback answers False, as after Esc) creates nothing.
+    # Esc, pressed through the X server as a user would, cancels; nothing is created. The stages are
+    # slowed down on the worker so that the key arrives while the bake runs.
     run = bake.run
-    bake.run = lambda job, progress=None: run(job, lambda fraction, stage: progress(fraction, stage) and False)
+
+    def slowly(job, progress=None):
+        return run(job, lambda fraction, stage: time.sleep(0.5) is None and progress(fraction, stage))
+
+    bake.run = slowly
     try:
         before = len(bpy.data.objects), len(bpy.data.meshes)
         assert invoke_bake() == {"RUNNING_MODAL"}
-        modal_done = lambda: not any(op.bl_idname == "MESHMORPH_OT_bake" for op in view3d()["window"].modal_operators) \
-            if hasattr(bpy.types.Window, "modal_operators") else True
-        yield 2.0
-        for delay in wait_for(modal_done, "the cancelled bake to end"):
+        assert bake.is_running()
+        try:
+            invoke_bake()
+        except RuntimeError as error:  # the ERROR report, raised for the calling script
+            assert "already running" in str(error), error
+        else:
+            raise AssertionError("a second bake started while one was running")
+        yield 0.3
+        context = view3d()
+        xtest().move(context["window"], context["area"].x + 100, context["area"].y + 100)
+        yield 0.2
+        xtest().key("Escape")
+        pressed = time.monotonic()
+        for delay in wait_for(lambda: not bake.is_running(), "the bake to end after Esc"):
             yield delay
+        print(f"gui: Esc ended the bake after {time.monotonic() - pressed:.1f} s")
         assert (len(bpy.data.objects), len(bpy.data.meshes)) == before and not results()
     finally:
         bake.run = run

@@ -169,6 +169,14 @@ def bake(context, progress=None):
     return finish(context, job, result), job, result
 
 
+_RUNNING = set()  # the modal bakes in progress (one at a time)
+
+
+def is_running():
+    """Whether a modal bake is running; the panel greys its Bake button meanwhile."""
+    return bool(_RUNNING)
+
+
 def _print_progress(fraction, stage):
     print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
     return True
@@ -202,6 +210,9 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
     def invoke(self, context, event):
         if bpy.app.background or context.window is None:
             return self.execute(context)
+        if is_running():
+            self.report({"ERROR"}, "A bake is already running; wait for it or press Esc to cancel it")
+            return {"CANCELLED"}
         try:
             self._job = prepare(context)
         except BakeError as error:
@@ -214,6 +225,7 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
         self._timer = wm.event_timer_add(0.1, window=context.window)
         wm.progress_begin(0, 100)
         wm.modal_handler_add(self)
+        _RUNNING.add(self._job.source_name)
         self._show(context)
         return {"RUNNING_MODAL"}
 
@@ -241,6 +253,7 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             context.area.header_text_set(text)
 
     def _end(self, context):
+        _RUNNING.discard(self._job.source_name)
         wm = context.window_manager
         wm.event_timer_remove(self._timer)
         wm.progress_end()
@@ -314,7 +327,8 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         layout.prop(settings, "use_modifiers")
         row = layout.row(align=True)
         row.scale_y = 1.4
-        row.operator(MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA")
+        row.enabled = not is_running()
+        row.operator(MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA", text="Baking..." if is_running() else None)
         layout.operator(MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
