@@ -21,6 +21,8 @@ add_library(meshmorph_core STATIC
   src/warp/mesh_quality.cpp
   src/warp/align_features.cpp
   src/metamesh/locate_points.cpp
+  src/metamesh/refinement.cpp
+  src/metamesh/source_lookup.cpp
   src/metamesh/pseudo_metamesh.cpp
   src/metamesh/surface_distance.cpp
   src/morph/morph.cpp

@@ -181,13 +181,15 @@ def align_features(source_map, source_faces, target_map, target_faces, pairs, do
 
 
 def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, target_faces, target_map,
-                    domain: str = "sphere", max_depth: int = 10) -> dict:
+                    domain: str = "sphere", max_depth: int = 10, max_error_percent: float = 0.45) -> dict:
     """The pseudo-metamesh of two aligned maps (thesis §VI.3): {'faces', 'param', 'source' (t = 0),
-    'target' (t = 1), 'max_depth', 'crowded_faces', 'red_splits', 'green_splits'}."""
+    'target' (t = 1), 'max_depth', 'crowded_faces', 'error_splits', 'coarse_faces', 'red_splits',
+    'green_splits'}. Faces farther than max_error_percent (of the source's diagonal) from the source
+    surface at t = 0 are split further; 0 leaves the thesis's construction."""
     return _native.build_pseudo_metamesh(as_vertices(source_vertices), as_faces(source_faces),
                                          as_vertices(source_map, "source_map"), as_vertices(target_vertices),
                                          as_faces(target_faces), as_vertices(target_map, "target_map"), domain,
-                                         int(max_depth))
+                                         int(max_depth), float(max_error_percent))
 
 
 def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, basis: str = "ctps-c2a",

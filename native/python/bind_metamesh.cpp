@@ -14,11 +14,12 @@ void bind_metamesh(py::module_& m) {
   m.def(
       "build_pseudo_metamesh",
       [](const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, const VerticesRef& Vt, const FacesRef& Ft,
-         const VerticesRef& St, const std::string& domain, int max_depth) {
+         const VerticesRef& St, const std::string& domain, int max_depth, double max_error_percent) {
         if (domain != "sphere" && domain != "disk")
           throw std::invalid_argument("domain must be 'sphere' or 'disk', not '" + domain + "'");
         MetameshOptions options;
         options.max_depth = max_depth;
+        options.max_error_percent = max_error_percent;
         PseudoMetamesh mm;
         {
           py::gil_scoped_release release;
@@ -32,12 +33,16 @@ void bind_metamesh(py::module_& m) {
         out["target"] = std::move(mm.target);
         out["max_depth"] = mm.max_depth;
         out["crowded_faces"] = mm.crowded_faces;
+        out["inserted_vertices"] = mm.inserted_vertices;
+        out["error_splits"] = mm.error_splits;
+        out["coarse_faces"] = mm.coarse_faces;
         out["red_splits"] = mm.red_splits;
         out["green_splits"] = mm.green_splits;
         return out;
       },
       py::arg("Vs"), py::arg("Fs"), py::arg("Ss"), py::arg("Vt"), py::arg("Ft"), py::arg("St"),
       py::arg("domain") = "sphere", py::arg("max_depth") = 10,
+      py::arg("max_error_percent") = MetameshOptions{}.max_error_percent,
       "The pseudo-metamesh of two aligned maps: faces, domain positions, source and target positions.");
 }
 

@@ -69,6 +69,46 @@ class FaceGrid {
 
 }  // namespace
 
+struct PointLocator::Grid {
+  FaceGrid faces;
+};
+
+PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain domain)
+    : S_(S), F_(F), domain_(domain) {
+  MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
+  grid_ = std::make_unique<Grid>(Grid{FaceGrid(S_, F_, domain)});
+}
+
+PointLocator::~PointLocator() = default;
+PointLocator::PointLocator(PointLocator&&) noexcept = default;
+PointLocator& PointLocator::operator=(PointLocator&&) noexcept = default;
+
+SurfacePoint PointLocator::locate(const Vec3& q) const {
+  double best = -std::numeric_limits<double>::infinity();
+  SurfacePoint found;
+  auto consider = [&](int f) {
+    const Vec3 a = S_.row(F_(f, 0)), b = S_.row(F_(f, 1)), c = S_.row(F_(f, 2));
+    // On the sphere the face must lie on q's side of the centre (the ray, not the line).
+    if (domain_ == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return;
+    const Vec3 w = barycentric(a, b, c, q, domain_);
+    if (w.minCoeff() > best) {
+      best = w.minCoeff();
+      found = {f, w};
+    }
+  };
+  auto until_inside = [&](int f) {
+    consider(f);
+    return best < 0;
+  };
+  grid_->faces.visit_near(q, 0, until_inside);
+  if (best < 0) grid_->faces.visit_near(q, 1, until_inside);  // rounding on a cell's edge
+  // Last resort, for points outside the disk or the map's reach: every face (rare by construction).
+  for (Eigen::Index f = 0; f < F_.rows() && best < -1e-9; ++f) consider(static_cast<int>(f));
+  found.bary = found.bary.cwiseMax(0.0);
+  found.bary /= found.bary.sum();
+  return found;
+}
+
 // On the sphere the signed volumes det(q, b, c), det(q, c, a), det(q, a, b), normalized, are the
 // barycentric coordinates of the ray's meeting point with the triangle's plane.
 Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, WarpDomain domain) {
@@ -85,35 +125,9 @@ Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, War
 
 std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
                                         WarpDomain domain) {
-  MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
-  const FaceGrid grid(S, F, domain);
+  const PointLocator locator(S, F, domain);
   std::vector<SurfacePoint> out(static_cast<std::size_t>(Q.rows()));
-  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
-    const Vec3 q = Q.row(i);
-    double best = -std::numeric_limits<double>::infinity();
-    SurfacePoint found;
-    auto consider = [&](int f) {
-      const Vec3 a = S.row(F(f, 0)), b = S.row(F(f, 1)), c = S.row(F(f, 2));
-      // On the sphere the face must lie on q's side of the centre (the ray, not the line).
-      if (domain == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return;
-      const Vec3 w = barycentric(a, b, c, q, domain);
-      if (w.minCoeff() > best) {
-        best = w.minCoeff();
-        found = {f, w};
-      }
-    };
-    auto until_inside = [&](int f) {
-      consider(f);
-      return best < 0;
-    };
-    grid.visit_near(q, 0, until_inside);
-    if (best < 0) grid.visit_near(q, 1, until_inside);  // rounding on a cell's edge
-    // Last resort, for points outside the disk or the map's reach: every face (rare by construction).
-    for (Eigen::Index f = 0; f < F.rows() && best < -1e-9; ++f) consider(static_cast<int>(f));
-    found.bary = found.bary.cwiseMax(0.0);
-    found.bary /= found.bary.sum();
-    out[static_cast<std::size_t>(i)] = found;
-  }
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) out[static_cast<std::size_t>(i)] = locator.locate(Q.row(i).transpose());
   return out;
 }
 

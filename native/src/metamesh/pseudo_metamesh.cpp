@@ -1,96 +1,18 @@
 #include "meshmorph/metamesh/pseudo_metamesh.h"
 
-#include <array>
-#include <unordered_map>
+#include <algorithm>
+
+#include "detail/closest_point.h"
+#include "meshmorph/metamesh/surface_distance.h"
+#include "metamesh/refinement.h"
+#include "metamesh/source_lookup.h"
 
 namespace meshmorph {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-// The metamesh while it is refined: vertex lists, faces with their depth and the source vertices
-// they hold, and the midpoint of every split edge.
-class Refinement {
- public:
-  Refinement(const VerticesRef& St, const VerticesRef& Vt, const FacesRef& Ft, WarpDomain domain) : domain_(domain) {
-    for (Eigen::Index i = 0; i < St.rows(); ++i) {
-      param_.push_back(St.row(i).transpose());
-      target_.push_back(Vt.row(i).transpose());
-    }
-    for (Eigen::Index f = 0; f < Ft.rows(); ++f) faces_.push_back({{Ft(f, 0), Ft(f, 1), Ft(f, 2)}, 0, {}, true});
-  }
-
-  struct Face {
-    std::array<int, 3> v;
-    int depth;
-    std::vector<int> points;  // source vertices inside
-    bool alive;
-  };
-
-  std::vector<Face>& faces() { return faces_; }
-  std::size_t red = 0, green = 0;
-
-  bool has_midpoint(int a, int b) const { return midpoint_.count(key(a, b)) > 0; }
-
-  // 1-to-4: the corners keep their faces' orientation; the source points go to the child holding them.
-  void red_split(std::size_t f, const VerticesRef& Ss) {
-    const auto [a, b, c] = faces_[f].v;
-    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    const int depth = faces_[f].depth + 1;
-    const std::array<std::array<int, 3>, 4> children{{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
-    std::vector<std::vector<int>> held(4);
-    for (const int p : faces_[f].points) {
-      const Vec3 q = Ss.row(p).transpose();
-      int best = 0;
-      double best_min = -1e300;
-      for (int k = 0; k < 4; ++k) {
-        const auto& t = children[k];
-        const double m = barycentric(param_[t[0]], param_[t[1]], param_[t[2]], q, domain_).minCoeff();
-        if (m > best_min) best_min = m, best = k;
-      }
-      held[best].push_back(p);
-    }
-    faces_[f].alive = false;
-    for (int k = 0; k < 4; ++k) faces_.push_back({children[k], depth, std::move(held[k]), true});
-    ++red;
-  }
-
-  // Closes a T-junction: the face with one split edge becomes two.
-  void green_split(std::size_t f, int edge) {
-    const auto v = faces_[f].v;
-    const int a = v[edge], b = v[(edge + 1) % 3], c = v[(edge + 2) % 3];
-    const int m = midpoint(a, b);
-    faces_[f].alive = false;
-    faces_.push_back({{a, m, c}, faces_[f].depth, {}, true});
-    faces_.push_back({{m, b, c}, faces_[f].depth, {}, true});
-    ++green;
-  }
-
-  const std::vector<Vec3>& param() const { return param_; }
-  const std::vector<Vec3>& target() const { return target_; }
-
- private:
-  static long long key(int a, int b) {
-    return static_cast<long long>(std::min(a, b)) * (1LL << 31) + std::max(a, b);
-  }
-  // The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
-  // the target the middle of its 3D edge, which lies on the target's surface (VI.17).
-  int midpoint(int a, int b) {
-    const auto [it, added] = midpoint_.emplace(key(a, b), static_cast<int>(param_.size()));
-    if (added) {
-      Vec3 p = 0.5 * (param_[a] + param_[b]);
-      if (domain_ == WarpDomain::kSphere) p.normalize();
-      param_.push_back(p);
-      target_.push_back(0.5 * (target_[a] + target_[b]));
-    }
-    return it->second;
-  }
-
-  WarpDomain domain_;
-  std::vector<Vec3> param_, target_;
-  std::vector<Face> faces_;
-  std::unordered_map<long long, int> midpoint_;
-};
+using detail::MetameshRefinement;
+using detail::SourceLookup;
 
 MatrixX3d to_matrix(const std::vector<Vec3>& points) {
   MatrixX3d out(static_cast<Eigen::Index>(points.size()), 3);
@@ -98,60 +20,190 @@ MatrixX3d to_matrix(const std::vector<Vec3>& points) {
   return out;
 }
 
+// Where the two-sided Hausdorff distance samples the source: its vertices, then its face centroids,
+// each on the domain (Q) and in 3D (P). The faces of the metamesh hold them while it is refined.
+struct SourceSamples {
+  MatrixX3d Q, P;
+  Eigen::Index vertices = 0;  // rows below this are the source's vertices
+};
+
+SourceSamples source_samples(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, WarpDomain domain) {
+  SourceSamples s;
+  s.vertices = Vs.rows();
+  s.Q.resize(Vs.rows() + Fs.rows(), 3);
+  s.P.resize(Vs.rows() + Fs.rows(), 3);
+  s.Q.topRows(Vs.rows()) = Ss;
+  s.P.topRows(Vs.rows()) = Vs;
+  for (Eigen::Index f = 0; f < Fs.rows(); ++f) {
+    Vec3 q = (Ss.row(Fs(f, 0)) + Ss.row(Fs(f, 1)) + Ss.row(Fs(f, 2))).transpose() / 3.0;
+    if (domain == WarpDomain::kSphere) q.normalize();
+    s.Q.row(Vs.rows() + f) = q.transpose();
+    s.P.row(Vs.rows() + f) = (Vs.row(Fs(f, 0)) + Vs.row(Fs(f, 1)) + Vs.row(Fs(f, 2))) / 3.0;
+  }
+  return s;
+}
+
+// The thesis's rule (§VI.3): 1-to-4 splits until no face holds two source vertices, or the depth limit.
+void split_until_one_vertex_each(MetameshRefinement& mesh, Eigen::Index source_vertices, int max_depth,
+                                 PseudoMetamesh& out) {
+  for (std::size_t f = 0; f < mesh.faces().size(); ++f) {
+    const auto& face = mesh.faces()[f];
+    if (!face.alive) continue;
+    const auto held = std::count_if(face.points.begin(), face.points.end(), [&](int p) { return p < source_vertices; });
+    if (held < 2) continue;
+    if (face.depth() >= max_depth) {
+      ++out.crowded_faces;
+      continue;
+    }
+    out.max_depth = std::max(out.max_depth, face.depth() + 1);
+    mesh.red_split(f);  // the children are appended and visited by this same loop
+  }
+}
+
+// On the disk, a face with its three corners on the rim would lie flat along the source's rim at
+// t = 0 (rim vertices go to the source's rim by angle, and three can land on one rim edge): its
+// inner edge is bisected, so that each child has a corner inside.
+void split_rim_ears(MetameshRefinement& mesh, PseudoMetamesh& out) {
+  const std::size_t faces = mesh.faces().size();  // the children have an inner corner
+  for (std::size_t f = 0; f < faces; ++f) {
+    const auto& face = mesh.faces()[f];
+    const auto& v = face.v;
+    if (!face.alive || !mesh.on_boundary(v[0]) || !mesh.on_boundary(v[1]) || !mesh.on_boundary(v[2])) continue;
+    int inner = -1;
+    double longest = -1;
+    for (int k = 0; k < 3; ++k) {
+      const double length = (mesh.param()[v[(k + 1) % 3]] - mesh.param()[v[k]]).squaredNorm();
+      if (!mesh.is_boundary_edge(v[k], v[(k + 1) % 3]) && length > longest) longest = length, inner = k;
+    }
+    if (inner < 0) continue;  // a disk made of one triangle
+    out.max_depth = std::max(out.max_depth, (face.halvings + 2) / 2);
+    mesh.bisect(f, inner);
+  }
+}
+
+// Error-driven refinement, added to the thesis's construction, which leaves faces that cut across the
+// source's detail: a source vertex inside a face is not a metamesh vertex, so at t = 0 the face
+// passes under a peak or over a valley. A face is taken at t = 0 as the flat triangle through its
+// corners' source positions and checked where the two-sided Hausdorff distance samples it:
+// - a source sample it holds (vertex or face centroid) farther than the tolerance becomes a metamesh
+//   vertex (1-to-3), unless it lies near an edge, where a 1-to-3 split would leave a sliver: then the
+//   face is bisected and the sample checked again in its child;
+// - a face whose centroid is farther than the tolerance from the source surface is bisected.
+// Faces from index `first` on are checked, children included, down to the depth limit (a bisection
+// counts half a 1-to-4 split).
+class ErrorRefinement {
+ public:
+  ErrorRefinement(const VerticesRef& Vs, const FacesRef& Fs, const SourceSamples& samples,
+                  const SourceLookup& on_source, double tolerance, int max_depth)
+      : Vs_(Vs), Fs_(Fs), samples_(samples), on_source_(on_source), distance_to_source_(Vs, Fs),
+        tolerance_(tolerance), max_depth_(max_depth) {}
+
+  void check_faces_from(std::size_t first, MetameshRefinement& mesh, PseudoMetamesh& out) {
+    constexpr double kSliverBarycentric = 0.1;
+    for (std::size_t f = first; f < mesh.faces().size(); ++f) {
+      for (std::size_t v = source_position_.size(); v < mesh.param().size(); ++v)
+        source_position_.push_back(on_source_.position(mesh.param()[v], mesh.on_boundary(static_cast<int>(v))));
+      const auto& face = mesh.faces()[f];
+      if (!face.alive) continue;
+      const Vec3& a = source_position_[face.v[0]];
+      const Vec3& b = source_position_[face.v[1]];
+      const Vec3& c = source_position_[face.v[2]];
+      const bool can_split = face.halvings < 2 * max_depth_;
+
+      int far = -1;
+      double farthest = tolerance_;
+      for (const int p : face.points) {
+        const Vec3 q = samples_.P.row(p).transpose();
+        const double d = (detail::closest_on_triangle(q, a, b, c) - q).norm();
+        // A source sample outside the target's rim polygon (the disk's two rims are different
+        // polygons inscribed in the circle) is in no face; no split can reach it.
+        if (d > farthest && (mesh.domain() == WarpDomain::kSphere || mesh.barycentric_of(f, p).minCoeff() >= 0))
+          farthest = d, far = p;
+      }
+      if (far >= 0) {
+        if (mesh.barycentric_of(f, far).minCoeff() >= kSliverBarycentric || !can_split) {
+          mesh.insert_sample(f, far);
+          ++out.inserted_vertices;
+        } else {
+          bisect(f, mesh, out);
+        }
+      } else if (distance_to_source_((a + b + c) / 3.0) > tolerance_) {
+        if (can_split)
+          bisect(f, mesh, out);
+        else
+          ++out.coarse_faces;
+      }
+    }
+  }
+
+ private:
+  // Halves the face's longest edge on the domain (Rivara's rule, under which faces shrink; halving
+  // the edge longest at t = 0 instead can leave one edge unsplit forever where the map stretches).
+  void bisect(std::size_t f, MetameshRefinement& mesh, PseudoMetamesh& out) {
+    const auto& v = mesh.faces()[f].v;
+    const auto& P = mesh.param();
+    const std::array<double, 3> length{(P[v[1]] - P[v[0]]).squaredNorm(), (P[v[2]] - P[v[1]]).squaredNorm(),
+                                       (P[v[0]] - P[v[2]]).squaredNorm()};
+    out.max_depth = std::max(out.max_depth, (mesh.faces()[f].halvings + 2) / 2);
+    ++out.error_splits;
+    mesh.bisect(f, static_cast<int>(std::max_element(length.begin(), length.end()) - length.begin()));
+  }
+
+  const VerticesRef& Vs_;
+  const FacesRef& Fs_;
+  const SourceSamples& samples_;
+  const SourceLookup& on_source_;
+  const SurfaceDistanceField distance_to_source_;
+  double tolerance_;
+  int max_depth_;
+  std::vector<Vec3> source_position_;  // of each metamesh vertex at t = 0, filled as vertices appear
+};
+
 }  // namespace
 
 PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss,
                                      const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& St,
                                      WarpDomain domain, const MetameshOptions& options) {
-  Refinement mesh(St, Vt, Ft, domain);
+  const bool refine_by_error = options.max_error_percent > 0;
+  // Without error-driven refinement only the source's vertices are held (the thesis's construction).
+  const SourceSamples samples =
+      refine_by_error ? source_samples(Vs, Fs, Ss, domain) : SourceSamples{MatrixX3d(Ss), MatrixX3d(Vs), Vs.rows()};
+  MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);
   PseudoMetamesh out;
 
-  // Each source vertex into the target face that holds it.
-  const std::vector<SurfacePoint> located = locate_points(St, Ft, Ss, domain);
+  // Each sample into the target face that holds it.
+  const std::vector<SurfacePoint> located = locate_points(St, Ft, samples.Q, domain);
   for (std::size_t p = 0; p < located.size(); ++p) mesh.faces()[located[p].face].points.push_back(static_cast<int>(p));
+  split_until_one_vertex_each(mesh, samples.vertices, options.max_depth, out);
 
-  // 1-to-4 splits until no face holds two source vertices (or the depth limit).
-  for (std::size_t f = 0; f < mesh.faces().size(); ++f) {
-    auto& face = mesh.faces()[f];
-    if (!face.alive || face.points.size() < 2) continue;
-    if (face.depth >= options.max_depth) {
-      ++out.crowded_faces;
-      continue;
+  const SourceLookup on_source(Vs, Fs, Ss, domain);
+  if (domain == WarpDomain::kDisk) split_rim_ears(mesh, out);
+  if (refine_by_error) {
+    const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();
+    ErrorRefinement refinement(Vs, Fs, samples, on_source, options.max_error_percent / 100.0 * diagonal,
+                               options.max_depth);
+    // Closing T-junctions makes new faces, which are checked in turn, until closing adds none.
+    std::size_t checked = 0;
+    for (;;) {
+      refinement.check_faces_from(checked, mesh, out);
+      checked = mesh.faces().size();
+      mesh.close_t_junctions();
+      if (mesh.faces().size() == checked) break;
     }
-    out.max_depth = std::max(out.max_depth, face.depth + 1);
-    mesh.red_split(f, Ss);  // the children are appended and visited by this same loop
+  } else {
+    mesh.close_t_junctions();
   }
 
-  // Close the T-junctions: a face with two or three split edges is split 1-to-4 as well (which can
-  // split edges of its neighbours), then each face with one split edge is halved.
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (std::size_t f = 0; f < mesh.faces().size(); ++f) {
-      if (!mesh.faces()[f].alive) continue;
-      const auto v = mesh.faces()[f].v;
-      int split = 0, which = -1;
-      for (int k = 0; k < 3; ++k)
-        if (mesh.has_midpoint(v[k], v[(k + 1) % 3])) ++split, which = k;
-      if (split >= 2) {
-        mesh.red_split(f, Ss);
-        changed = true;
-      } else if (split == 1) {
-        mesh.green_split(f, which);
-        changed = true;
-      }
-    }
-  }
-
-  std::vector<int> corners;
-  for (const auto& face : mesh.faces())
-    if (face.alive) corners.insert(corners.end(), face.v.begin(), face.v.end());
-  out.F = Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+  out.F = mesh.live_faces();
   out.param = to_matrix(mesh.param());
   out.target = to_matrix(mesh.target());
-  out.red_splits = mesh.red;
-  out.green_splits = mesh.green;
+  out.red_splits = mesh.red_splits();
+  out.green_splits = mesh.green_splits();
+  out.blue_splits = mesh.blue_splits();
   // Every metamesh vertex onto the source through the source's map (VI.1).
-  out.on_source = locate_points(Ss, Fs, out.param, domain);
+  out.on_source.resize(mesh.param().size());
+  for (std::size_t i = 0; i < mesh.param().size(); ++i)
+    out.on_source[i] = on_source.locate(mesh.param()[i], mesh.on_boundary(static_cast<int>(i)));
   out.source = interpolate_positions(Vs, Fs, out.on_source);
   return out;
 }

@@ -9,31 +9,12 @@
 #include <unordered_map>
 #include <vector>
 
+#include "detail/closest_point.h"
+
 namespace meshmorph {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
-
-// The closest point of triangle (a, b, c) to p, by the Voronoi regions of its corners and edges.
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denominator = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denominator) + ac * (vc * denominator);
-}
 
 // Faces binned by their bounding boxes in a uniform grid over the mesh's bounds.
 class TriangleGrid {
@@ -72,7 +53,7 @@ class TriangleGrid {
             const auto it = cells_.find(key(x, y, z));
             if (it == cells_.end()) continue;
             for (const int f : it->second) {
-              const Vec3 q = closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+              const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
               best = std::min(best, (q - p).norm());
             }
           }
@@ -97,8 +78,8 @@ class TriangleGrid {
     return (static_cast<long long>(x) * (size_[1] + 2) + y) * (size_[2] + 2) + z;
   }
 
-  const VerticesRef& V_;
-  const FacesRef& F_;
+  VerticesRef V_;  // views, not references to views: the caller's Ref may be a temporary
+  FacesRef F_;
   Vec3 lo_;
   double cell_ = 1;
   std::array<int, 3> size_{};
@@ -115,12 +96,26 @@ MatrixX3d samples_of(const VerticesRef& V, const FacesRef& F) {
 
 }  // namespace
 
+struct SurfaceDistanceField::Grid {
+  TriangleGrid faces;
+};
+
+SurfaceDistanceField::SurfaceDistanceField(const VerticesRef& V, const FacesRef& F)
+    : V_(V), F_(F), grid_(std::make_unique<Grid>(Grid{TriangleGrid(V_, F_)})) {}
+SurfaceDistanceField::~SurfaceDistanceField() = default;
+SurfaceDistanceField::SurfaceDistanceField(SurfaceDistanceField&&) noexcept = default;
+SurfaceDistanceField& SurfaceDistanceField::operator=(SurfaceDistanceField&&) noexcept = default;
+
+double SurfaceDistanceField::operator()(const Vec3& p) const {
+  return F_.rows() > 0 ? grid_->faces.distance(p) : std::numeric_limits<double>::infinity();
+}
+
 SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F) {
   SurfaceDistance d;
   if (P.rows() == 0 || F.rows() == 0) return d;
-  const TriangleGrid grid(V, F);
+  const SurfaceDistanceField distance(V, F);
   for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const double e = grid.distance(P.row(i).transpose());
+    const double e = distance(P.row(i).transpose());
     d.max = std::max(d.max, e);
     d.mean += e;
   }

@@ -65,8 +65,11 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
       build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, options.metamesh);
   r["seconds"]["metamesh"] = since(t);
   r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
-                   {"crowded_faces", mm.crowded_faces}, {"red_splits", mm.red_splits},
-                   {"green_splits", mm.green_splits}};
+                   {"crowded_faces", mm.crowded_faces}, {"inserted_vertices", mm.inserted_vertices},
+                   {"error_splits", mm.error_splits},
+                   {"coarse_faces", mm.coarse_faces}, {"max_error_percent", options.metamesh.max_error_percent},
+                   {"red_splits", mm.red_splits}, {"green_splits", mm.green_splits},
+                   {"blue_splits", mm.blue_splits}};
   report_progress(0.95, "measure");
   t = Clock::now();
   // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal.

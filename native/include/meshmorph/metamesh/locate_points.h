@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,6 +16,28 @@ namespace meshmorph {
 struct SurfacePoint {
   int face = -1;
   Eigen::Vector3d bary = Eigen::Vector3d::Zero();
+};
+
+// Locates points in one map, many times: the uniform grid over the faces' bounds is built once.
+class PointLocator {
+ public:
+  // @param[in] S  #V by 3 map: unit-sphere points, or (u, v, 0) in the disk; must be an embedding
+  // @param[in] F  #F by 3 faces (at least one); both are copied
+  PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain domain);
+  ~PointLocator();
+  PointLocator(PointLocator&&) noexcept;
+  PointLocator& operator=(PointLocator&&) noexcept;
+
+  // The face holding q and q's barycentric coordinates in it; a point in no face (outside the disk,
+  // or lost to rounding on an edge) gets the face whose coordinates are least negative, clamped onto it.
+  SurfacePoint locate(const Eigen::Vector3d& q) const;
+
+ private:
+  struct Grid;
+  MatrixX3d S_;
+  MatrixX3i F_;
+  WarpDomain domain_;
+  std::unique_ptr<Grid> grid_;
 };
 
 // Locates each query point in the map (thesis §VI.3: point in triangle in the plane, VI.8-9; the ray

@@ -9,7 +9,8 @@
 namespace meshmorph {
 
 // One mesh that takes both shapes (thesis §VI.3): the target's aligned map, its triangles split
-// 1-to-4 until each holds at most one vertex of the source's aligned map, the T-junctions closed.
+// 1-to-4 until each holds at most one vertex of the source's aligned map, then (our addition) until
+// each is close to the source surface at t = 0, the T-junctions closed.
 struct PseudoMetamesh {
   MatrixX3i F;      // faces, oriented like the inputs
   MatrixX3d param;  // vertex positions on the common domain
@@ -18,11 +19,20 @@ struct PseudoMetamesh {
   std::vector<SurfacePoint> on_source;  // where each vertex lies on the source mesh
   int max_depth = 0;              // deepest 1-to-4 split of a target face
   std::size_t crowded_faces = 0;  // faces still holding two or more source vertices at the depth limit
-  std::size_t red_splits = 0, green_splits = 0;
+  // Error-driven refinement: source vertices made metamesh vertices, and 1-to-4 splits of faces too
+  // far from the source.
+  std::size_t inserted_vertices = 0;
+  std::size_t error_splits = 0;
+  std::size_t coarse_faces = 0;   // faces still farther than the tolerance at the depth limit
+  std::size_t red_splits = 0, green_splits = 0, blue_splits = 0;
 };
 
 struct MetameshOptions {
   int max_depth = 10;  // splits of one target face; coincident source vertices would split forever
+  // Error-driven refinement: faces farther than this from the source surface at t = 0 (at the source
+  // vertex they hold and at their centroid), in % of the source's bounding-box diagonal, are split
+  // further. 0 turns it off and leaves the thesis's construction.
+  double max_error_percent = 0.45;
 };
 
 // @param[in] Vs, Fs  the source mesh (3D) and Ss its aligned map

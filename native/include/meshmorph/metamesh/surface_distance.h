@@ -1,5 +1,9 @@
 #pragma once
 
+#include <memory>
+
+#include <Eigen/Core>
+
 #include "meshmorph/types.h"
 
 namespace meshmorph {
@@ -8,6 +12,25 @@ namespace meshmorph {
 struct SurfaceDistance {
   double max = 0;
   double mean = 0;
+};
+
+// Distances from points to one triangle mesh's surface, many times: the grid over the faces is built once.
+class SurfaceDistanceField {
+ public:
+  // @param[in] V, F  the surface (copied)
+  SurfaceDistanceField(const VerticesRef& V, const FacesRef& F);
+  ~SurfaceDistanceField();
+  SurfaceDistanceField(SurfaceDistanceField&&) noexcept;
+  SurfaceDistanceField& operator=(SurfaceDistanceField&&) noexcept;
+
+  // The distance from p to the closest point of any face.
+  double operator()(const Eigen::Vector3d& p) const;
+
+ private:
+  struct Grid;
+  MatrixX3d V_;
+  MatrixX3i F_;
+  std::unique_ptr<Grid> grid_;
 };
 
 // One side: from the points P to the surface (V, F), through a uniform grid over the faces.

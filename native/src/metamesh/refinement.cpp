@@ -1,0 +1,156 @@
+#include "metamesh/refinement.h"
+
+#include <algorithm>
+
+#include "meshmorph/metamesh/locate_points.h"
+
+namespace meshmorph::detail {
+
+using Vec3 = Eigen::Vector3d;
+
+MetameshRefinement::MetameshRefinement(const VerticesRef& St, const VerticesRef& Vt, const FacesRef& Ft,
+                                       const VerticesRef& Q, WarpDomain domain)
+    : domain_(domain), Q_(Q) {
+  for (Eigen::Index i = 0; i < St.rows(); ++i) {
+    param_.push_back(St.row(i).transpose());
+    target_.push_back(Vt.row(i).transpose());
+  }
+  for (Eigen::Index f = 0; f < Ft.rows(); ++f) faces_.push_back({{Ft(f, 0), Ft(f, 1), Ft(f, 2)}, 0, {}, true});
+  // The rim: edges that one face uses.
+  std::unordered_map<long long, int> uses;
+  for (Eigen::Index f = 0; f < Ft.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++uses[key(Ft(f, k), Ft(f, (k + 1) % 3))];
+  on_boundary_.assign(param_.size(), 0);
+  for (Eigen::Index f = 0; f < Ft.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const int a = Ft(f, k), b = Ft(f, (k + 1) % 3);
+      if (uses[key(a, b)] != 1) continue;
+      boundary_edges_.insert(key(a, b));
+      on_boundary_[a] = on_boundary_[b] = 1;
+    }
+}
+
+Vec3 MetameshRefinement::barycentric_of(std::size_t f, int p) const {
+  const auto& v = faces_[f].v;
+  return barycentric(param_[v[0]], param_[v[1]], param_[v[2]], Q_.row(p).transpose(), domain_);
+}
+
+template <std::size_t N>
+void MetameshRefinement::replace(std::size_t f, const std::array<std::array<int, 3>, N>& children, int halvings) {
+  std::array<std::vector<int>, N> held;
+  for (const int p : faces_[f].points) {
+    const Vec3 q = Q_.row(p).transpose();
+    std::size_t best = 0;
+    double best_min = -1e300;
+    for (std::size_t k = 0; k < N; ++k) {
+      const auto& t = children[k];
+      const double m = barycentric(param_[t[0]], param_[t[1]], param_[t[2]], q, domain_).minCoeff();
+      if (m > best_min) best_min = m, best = k;
+    }
+    held[best].push_back(p);
+  }
+  faces_[f].alive = false;
+  faces_[f].points.clear();
+  for (std::size_t k = 0; k < N; ++k) faces_.push_back({children[k], halvings, std::move(held[k]), true});
+}
+
+void MetameshRefinement::red_split(std::size_t f) {
+  const auto [a, b, c] = faces_[f].v;
+  const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+  const std::array<std::array<int, 3>, 4> children{{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
+  replace(f, children, faces_[f].halvings + 2);
+  ++red_;
+}
+
+int MetameshRefinement::insert_sample(std::size_t f, int p) {
+  const auto [a, b, c] = faces_[f].v;
+  const Vec3 w = barycentric_of(f, p);
+  auto& points = faces_[f].points;
+  points.erase(std::remove(points.begin(), points.end(), p), points.end());
+  const int v = static_cast<int>(param_.size());
+  param_.push_back(Q_.row(p).transpose());
+  target_.push_back(w[0] * target_[a] + w[1] * target_[b] + w[2] * target_[c]);
+  on_boundary_.push_back(0);
+  const std::array<std::array<int, 3>, 3> children{{{a, b, v}, {b, c, v}, {c, a, v}}};
+  replace(f, children, faces_[f].halvings);
+  return v;
+}
+
+void MetameshRefinement::green_split(std::size_t f, int edge) {
+  const auto v = faces_[f].v;
+  const int a = v[edge], b = v[(edge + 1) % 3], c = v[(edge + 2) % 3];
+  const int m = midpoint(a, b);
+  const std::array<std::array<int, 3>, 2> children{{{a, m, c}, {m, b, c}}};
+  replace(f, children, faces_[f].halvings + 1);
+  ++green_;
+}
+
+void MetameshRefinement::bisect(std::size_t f, int edge) {
+  const auto v = faces_[f].v;
+  const int a = v[edge], b = v[(edge + 1) % 3], c = v[(edge + 2) % 3];
+  const int m = midpoint(a, b);
+  const std::array<std::array<int, 3>, 2> children{{{a, m, c}, {m, b, c}}};
+  replace(f, children, faces_[f].halvings + 1);
+  ++bisections_;
+}
+
+void MetameshRefinement::blue_split(std::size_t f, int unsplit_edge) {
+  // Corners in order c, a, b with edge (c, a) unsplit and both (a, b) and (b, c) split.
+  const auto v = faces_[f].v;
+  const int c = v[unsplit_edge], a = v[(unsplit_edge + 1) % 3], b = v[(unsplit_edge + 2) % 3];
+  const int ab = midpoint(a, b), bc = midpoint(b, c);
+  std::array<std::array<int, 3>, 3> children{{{ab, b, bc}, {a, ab, bc}, {a, bc, c}}};
+  if ((param_[ab] - param_[c]).squaredNorm() < (param_[a] - param_[bc]).squaredNorm())
+    children = {{{ab, b, bc}, {a, ab, c}, {ab, bc, c}}};
+  replace(f, children, faces_[f].halvings + 1);  // each child has at most half the area
+  ++blue_;
+}
+
+void MetameshRefinement::close_t_junctions() {
+  // Children are visited too: a half edge can be split again where a neighbour was refined deeper.
+  for (std::size_t f = 0; f < faces_.size(); ++f) {
+    if (!faces_[f].alive) continue;
+    const auto v = faces_[f].v;
+    int split = 0, split_edge = -1, unsplit_edge = -1;
+    for (int k = 0; k < 3; ++k) {
+      if (has_midpoint(v[k], v[(k + 1) % 3]))
+        ++split, split_edge = k;
+      else
+        unsplit_edge = k;
+    }
+    if (split == 3)
+      red_split(f);
+    else if (split == 2)
+      blue_split(f, unsplit_edge);
+    else if (split == 1)
+      green_split(f, split_edge);
+  }
+}
+
+MatrixX3i MetameshRefinement::live_faces() const {
+  std::vector<int> corners;
+  for (const auto& face : faces_)
+    if (face.alive) corners.insert(corners.end(), face.v.begin(), face.v.end());
+  return Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
+}
+
+// The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
+// the target the middle of its 3D edge, which lies on the target's surface (VI.17).
+int MetameshRefinement::midpoint(int a, int b) {
+  const auto [it, added] = midpoint_.emplace(key(a, b), static_cast<int>(param_.size()));
+  if (added) {
+    Vec3 p = 0.5 * (param_[a] + param_[b]);
+    if (domain_ == WarpDomain::kSphere) p.normalize();
+    param_.push_back(p);
+    target_.push_back(0.5 * (target_[a] + target_[b]));
+    const bool rim = boundary_edges_.count(key(a, b)) > 0;
+    on_boundary_.push_back(rim ? 1 : 0);
+    if (rim) {
+      boundary_edges_.insert(key(a, it->second));
+      boundary_edges_.insert(key(it->second, b));
+    }
+  }
+  return it->second;
+}
+
+}  // namespace meshmorph::detail
