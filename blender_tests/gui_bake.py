@@ -107,12 +107,13 @@ def steps():
     yield 0.2
     assert not results()
 
-    # Esc, pressed through the X server as a user would, cancels; nothing is created. The stages are
-    # slowed down on the worker so that the key arrives while the bake runs.
+    # Esc, pressed through the X server as a user would, cancels; nothing is created. Each stage is made
+    # to last 4 s on the worker, so the key arrives while the bake runs and the modal bake must give up
+    # waiting for the stage (after ABANDON_AFTER_SECONDS) instead of keeping the user waiting.
     run = bake.run
 
     def slowly(job, progress=None):
-        return run(job, lambda fraction, stage: time.sleep(0.5) is None and progress(fraction, stage))
+        return run(job, lambda fraction, stage: time.sleep(4.0) is None and progress(fraction, stage))
 
     bake.run = slowly
     try:
@@ -133,7 +134,10 @@ def steps():
         pressed = time.monotonic()
         for delay in wait_for(lambda: not bake.is_running(), "the bake to end after Esc"):
             yield delay
-        print(f"gui: Esc ended the bake after {time.monotonic() - pressed:.1f} s")
+        waited = time.monotonic() - pressed
+        print(f"gui: Esc ended the bake after {waited:.1f} s")
+        assert waited < 3.5, waited
+        yield 5.0  # the abandoned worker stops at its next stage; what it returns is dropped
         assert (len(bpy.data.objects), len(bpy.data.meshes)) == before and not results()
     finally:
         bake.run = run

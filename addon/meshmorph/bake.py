@@ -7,6 +7,7 @@ bake() is the three in a row, for background mode, batch.py and tests.
 """
 
 import threading
+import time
 import types
 from dataclasses import dataclass, field
 
@@ -170,6 +171,7 @@ def bake(context, progress=None):
 
 
 _RUNNING = set()  # the modal bakes in progress (one at a time)
+ABANDON_AFTER_SECONDS = 1.0  # after Esc, how long the modal bake waits for the library to stop
 
 
 def is_running():
@@ -263,11 +265,20 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             context.area.header_text_set(None)
 
     def modal(self, context, event):
-        if event.type == "ESC" and event.value == "PRESS":
+        if event.type == "ESC" and event.value == "PRESS" and not self._cancel.is_set():
             self._cancel.set()
-        if event.type != "TIMER" or self._worker.is_alive():
-            if event.type == "TIMER":
-                self._show(context)
+            self._cancelled_at = time.monotonic()
+        if event.type != "TIMER":
+            return {"RUNNING_MODAL"}
+        if self._worker.is_alive():
+            if self._cancel.is_set() and time.monotonic() - self._cancelled_at > ABANDON_AFTER_SECONDS:
+                # The library looks for a cancel between its stages only; rather than keep the user waiting
+                # for a long stage, leave the worker to stop at the next one and drop whatever it returns.
+                self._end(context)
+                self.report({"WARNING"}, f"{self._job.source_name}: bake cancelled; nothing was created "
+                                         "(the library ends its current stage in the background)")
+                return {"CANCELLED"}
+            self._show(context)
             return {"RUNNING_MODAL"}
         self._end(context)
         error = self._state["error"]
