@@ -193,14 +193,20 @@ def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, 
 
 
 def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, basis: str = "ctps-c2a",
-          support_radius: float = 2.0, steps: int = 15, progress=None) -> dict:
+          support_radius: float = 2.0, steps: int = 15, max_error_percent: float = 0.45, stages: bool = False,
+          progress=None) -> dict:
     """The whole morph of two meshes of one kind (both closed genus 0, or both disk-like).
 
     pairs: the pairs JSON's list, or (source, target[, name]) tuples. progress(fraction, stage) is
     called between stages; returning False cancels (CancelledError). The GIL is released meanwhile.
     Returns {'faces': (M, 3), 'source': (N, 3) at t = 0 in the source's coordinates, 'target': (N, 3)
     at t = 1 in the target's, 'report': dict}; the shape at t is (1 - t) * source + t * target.
+    max_error_percent: the metamesh's tolerance to the source at t = 0, in % of its diagonal (0: the
+    thesis's construction alone). With stages=True the result also has 'stages': {name: {'vertices',
+    'faces'[, 'original_index']}} for 'source_simplified' (sphere only; original_index: the input
+    index of each vertex), 'source_map', 'source_aligned' (input vertex order) and the same for target.
     """
     return _native.morph(as_vertices(source_vertices, "source_vertices"), as_faces(source_faces, "source_faces"),
                          as_vertices(target_vertices, "target_vertices"), as_faces(target_faces, "target_faces"),
-                         as_pairs(pairs), basis, float(support_radius), int(steps), progress)
+                         as_pairs(pairs), basis, float(support_radius), int(steps), float(max_error_percent),
+                         bool(stages), progress)

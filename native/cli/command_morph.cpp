@@ -1,4 +1,5 @@
-// meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K] [--json]
+// meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K]
+//                 [--max-error PERCENT] [--stages DIR] [--json]
 
 #include <cstdio>
 #include <filesystem>
@@ -13,9 +14,38 @@
 #include "meshmorph/morph/morph.h"
 
 namespace meshmorph::cli {
+namespace {
+
+double number(const Arguments& args, const std::string& name) {
+  try {
+    return std::stod(args.value(name));
+  } catch (const std::exception&) {
+    throw UsageError("--" + name + " expects a number");
+  }
+}
+
+void create_folder(const std::filesystem::path& folder) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  MESHMORPH_REQUIRE(std::filesystem::is_directory(folder), IoError, folder.string(), ": cannot create the folder");
+}
+
+// Each intermediate mesh as NAME.obj; a simplified mesh's input indices as NAME_index.txt, one a line.
+void write_stages(const std::filesystem::path& folder, const std::vector<MorphStage>& stages) {
+  create_folder(folder);
+  for (const MorphStage& stage : stages) {
+    write_mesh((folder / (stage.name + ".obj")).string(), stage.mesh.V, stage.mesh.F);
+    if (stage.index.empty()) continue;
+    std::ofstream index(folder / (stage.name + "_index.txt"));
+    for (const int i : stage.index) index << i << '\n';
+    MESHMORPH_REQUIRE(index.good(), IoError, (folder / (stage.name + "_index.txt")).string(), ": cannot write the file");
+  }
+}
+
+}  // namespace
 
 int run_morph(const std::vector<std::string>& words) {
-  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps"});
+  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages"});
   if (args.positional.size() != 2) throw UsageError("morph takes a source and a target mesh file");
   const std::string& source_path = args.positional[0];
   const std::string& target_path = args.positional[1];
@@ -24,13 +54,13 @@ int run_morph(const std::vector<std::string>& words) {
   if (frames < 0 || frames == 1 || frames > 10000) throw UsageError("--frames must be 0 or 2 to 10000");
   MorphOptions options;
   if (args.has("steps")) options.align.steps = static_cast<int>(args.integer("steps"));
-  if (args.has("radius")) {
-    try {
-      options.align.support_radius = std::stod(args.value("radius"));
-    } catch (const std::exception&) {
-      throw UsageError("--radius expects a number");
-    }
+  if (args.has("radius")) options.align.support_radius = number(args, "radius");
+  if (args.has("max-error")) {
+    options.metamesh.max_error_percent = number(args, "max-error");
+    if (options.metamesh.max_error_percent < 0) throw UsageError("--max-error must be 0 (off) or a positive percentage");
   }
+
+  options.keep_stages = args.has("stages");
 
   const ReadMeshResult source = read_mesh(source_path);
   const ReadMeshResult target = read_mesh(target_path);
@@ -46,9 +76,7 @@ int run_morph(const std::vector<std::string>& words) {
     throw InvalidMeshError(message);
   }
 
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  MESHMORPH_REQUIRE(std::filesystem::is_directory(out), IoError, out.string(), ": cannot create the folder");
+  create_folder(out);
   write_mesh((out / "metamesh_source.obj").string(), result.source, result.F);
   write_mesh((out / "metamesh_target.obj").string(), result.target, result.F);
   for (long k = 0; k < frames; ++k) {
@@ -56,6 +84,7 @@ int run_morph(const std::vector<std::string>& words) {
     std::snprintf(name, sizeof name, "frame_%04ld.obj", k);
     write_mesh((out / name).string(), result.at(static_cast<double>(k) / static_cast<double>(frames - 1)), result.F);
   }
+  if (args.has("stages")) write_stages(args.value("stages"), result.stages);
   result.report["source_file"] = source_path;
   result.report["target_file"] = target_path;
   result.report["notes"] = {{"source", source.notes}, {"target", target.notes}};

@@ -1,4 +1,5 @@
 #include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <tuple>
@@ -17,12 +18,14 @@ void bind_morph(py::module_& m) {
       "morph",
       [](const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
          const std::vector<std::tuple<int, int, std::string>>& pairs, const std::string& basis, double support_radius,
-         int steps, py::object progress) {
+         int steps, double max_error_percent, bool stages, py::object progress) {
         PythonProgress relay(std::move(progress));
         MorphOptions options;
         options.align.basis = parse_radial_basis(basis);
         options.align.support_radius = support_radius;
         options.align.steps = steps;
+        options.metamesh.max_error_percent = max_error_percent;
+        options.keep_stages = stages;
         options.progress = relay.as_function<std::string>();
         std::vector<FeaturePair> feature_pairs;
         for (const auto& [s, t, name] : pairs) feature_pairs.push_back({s, t, name});
@@ -39,10 +42,23 @@ void bind_morph(py::module_& m) {
         out["source"] = std::move(result.source);
         out["target"] = std::move(result.target);
         out["report"] = to_python(result.report);
+        if (stages) {
+          py::dict kept;
+          for (MorphStage& stage : result.stages) {
+            py::dict mesh;
+            mesh["vertices"] = std::move(stage.mesh.V);
+            mesh["faces"] = std::move(stage.mesh.F);
+            if (!stage.index.empty()) mesh["original_index"] = py::array_t<int>(py::cast(stage.index));
+            kept[py::str(stage.name)] = std::move(mesh);
+          }
+          out["stages"] = std::move(kept);
+        }
         return out;
       },
       py::arg("Vs"), py::arg("Fs"), py::arg("Vt"), py::arg("Ft"), py::arg("pairs"), py::arg("basis") = "ctps-c2a",
-      py::arg("support_radius") = 2.0, py::arg("steps") = 15, py::arg("progress") = py::none(),
+      py::arg("support_radius") = 2.0, py::arg("steps") = 15,
+      py::arg("max_error_percent") = MetameshOptions{}.max_error_percent, py::arg("stages") = false,
+      py::arg("progress") = py::none(),
       "The whole morph: metamesh faces, positions at t = 0 and t = 1 (each input's coordinates), report.");
 }
 

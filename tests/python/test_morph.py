@@ -42,7 +42,7 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
     assert set(r["seconds"]) >= {"validate", "parameterize", "align", "metamesh", "total"}
     assert r["parameterization"]["source"]["flipped_faces"] == 0
     assert r["approximation"]["target_hausdorff_percent"] < 1e-6  # t = 1 is the target surface
-    assert 0 < r["approximation"]["source_hausdorff_percent"] < 5
+    assert 0 < r["approximation"]["source_hausdorff_percent"] <= r["metamesh"]["max_error_percent"] + 1e-9 <= 0.5
     assert [s for _, s in stages][0] == "validate" and stages[-1] == (1.0, "done")
     assert [f for f, _ in stages] == sorted(f for f, _ in stages)
 
@@ -79,3 +79,58 @@ def test_cli_morph_writes_the_outputs(tmp_path, data_dir):
     mixed = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "mushroom.off", "--pairs", PAIRS,
                             "--out", out], capture_output=True, text=True)
     assert mixed.returncode == 4 and "disk-like" in mixed.stderr
+
+
+def test_morph_keeps_its_stages_on_request(meshes):
+    cow, tri = meshes
+    pairs = json.loads(PAIRS.read_text())["pairs"]
+    plain = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs)
+    assert "stages" not in plain
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, stages=True)
+    stages = result["stages"]
+    assert list(stages) == [f"{side}_{stage}" for side in ("source", "target")
+                            for stage in ("simplified", "map", "aligned")]
+    assert np.array_equal(result["faces"], plain["faces"])  # keeping the stages changes nothing
+    for side, mesh in (("source", cow), ("target", tri)):
+        small = stages[f"{side}_simplified"]
+        index = small["original_index"]
+        assert 900 <= len(index) <= 1100 and np.all(np.diff(index) > 0)
+        assert np.array_equal(small["vertices"], mesh.vertices[index])  # collapses keep positions
+        report = api.info(small["vertices"], small["faces"])
+        assert report["topology"] == "sphere" and report["degenerate_faces"] == 0
+        for name in ("map", "aligned"):
+            stage = stages[f"{side}_{name}"]
+            assert np.array_equal(stage["faces"], mesh.faces)
+            assert np.allclose(np.linalg.norm(stage["vertices"], axis=1), 1.0)
+    # Before alignment the pairs are apart on the sphere; after it they meet.
+    gap = lambda name: max(np.linalg.norm(stages[f"source_{name}"]["vertices"][p["source"]] -
+                                          stages[f"target_{name}"]["vertices"][p["target"]]) for p in pairs)
+    assert gap("map") > 0.1 and gap("aligned") < 1e-9
+
+
+def test_disk_morph_stages_have_no_simplified_mesh():
+    V, F = grid_disk(8)
+    W = V * [1.5, 0.8, 1.0] + [0, 0, 0.2]
+    result = api.morph(V, F, W, F, [(0, 0), (40, 40)], stages=True)
+    assert sorted(result["stages"]) == ["source_aligned", "source_map", "target_aligned", "target_map"]
+    assert np.allclose(result["stages"]["source_map"]["vertices"][:, 2], 0.0)
+
+
+def test_cli_morph_writes_the_stages(tmp_path, data_dir):
+    out = tmp_path / "morph"
+    done = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
+                           "--out", out, "--stages", out / "stages", "--max-error", "0.3"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    cow = api.read_mesh(data_dir / "cow.off")
+    aligned = api.read_mesh(out / "stages" / "source_aligned.obj")
+    assert np.array_equal(aligned.faces, cow.faces)
+    small = api.read_mesh(out / "stages" / "source_simplified.obj")
+    index = np.loadtxt(out / "stages" / "source_simplified_index.txt", dtype=int)
+    assert np.array_equal(small.vertices, cow.vertices[index])
+    report = json.loads((out / "report.json").read_text())
+    assert report["metamesh"]["max_error_percent"] == 0.3
+    assert report["approximation"]["source_hausdorff_percent"] <= 0.3 + 1e-9
+    bad = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
+                          "--out", out, "--max-error", "-1"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "--max-error" in bad.stderr

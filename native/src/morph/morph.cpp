@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <tuple>
 
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
@@ -13,6 +14,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// The simplified mesh a sphere map started from, in the input's coordinates (collapses keep positions).
+void keep_simplified(const std::string& side, const VerticesRef& V, const Parameterization& map,
+                     std::vector<MorphStage>& stages) {
+  if (map.simplified_index.empty()) return;
+  MorphStage stage{side + "_simplified", {MatrixX3d(static_cast<Eigen::Index>(map.simplified_index.size()), 3),
+                                          map.simplified_faces},
+                   map.simplified_index};
+  for (std::size_t i = 0; i < map.simplified_index.size(); ++i)
+    stage.mesh.V.row(static_cast<Eigen::Index>(i)) = V.row(map.simplified_index[i]);
+  stages.push_back(std::move(stage));
+}
 
 }  // namespace
 
@@ -54,6 +67,15 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   t = Clock::now();
   const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
   r["seconds"]["align"] = since(t);
+  if (options.keep_stages) {
+    for (const auto& [side, V, F, map, warped] :
+         {std::tuple{std::string("source"), &Vs, &Fs, &source_map, &aligned.source},
+          std::tuple{std::string("target"), &Vt, &Ft, &target_map, &aligned.target}}) {
+      keep_simplified(side, *V, *map, result.stages);
+      result.stages.push_back({side + "_map", {map->P, *F}, {}});
+      result.stages.push_back({side + "_aligned", {*warped, *F}, {}});
+    }
+  }
   r["alignment"] = {{"pairs", pairs.size()},
                     {"landmark_gap", aligned.landmark_gap},
                     {"source", to_json(aligned.source_report)},

@@ -104,6 +104,8 @@ Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMeth
                             {"insert", map.seconds_insert}};
     out.valid = map.validity.valid();
     out.P = std::move(map.S);
+    out.simplified_faces = std::move(map.simplified_faces);
+    out.simplified_index = std::move(map.simplified_index);
   }
   r["valid"] = out.valid;
   r["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -84,6 +84,8 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
     coarse.target_vertices = std::max<std::size_t>(options.coarse_vertices, 4);
     SimplifyResult simplified = simplify(Vn, F, coarse);
     map.seconds_simplify = since(start);
+    map.simplified_faces = simplified.mesh.F;
+    map.simplified_index = simplified.original_index;
 
     start = Clock::now();
     detail::FlatteningOptions flattening;

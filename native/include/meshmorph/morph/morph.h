@@ -18,6 +18,20 @@ struct MorphOptions {
   // Called between stages with the fraction done and the stage's name; returning false cancels
   // (CancelledError).
   std::function<bool(double, const std::string&)> progress;
+  // Keep the intermediate meshes in MorphResult::stages, for inspection and previews.
+  bool keep_stages = false;
+};
+
+// An intermediate mesh of the morph, in the order the pipeline makes them:
+//   "source_simplified", "source_map", "source_aligned", then the same for "target_".
+// *_simplified: the simplified mesh the sphere map started from, in the input's coordinates, with
+//   index[i] the input index of its vertex i (absent on the disk, which is mapped unsimplified);
+// *_map: the parameterization before alignment, *_aligned: after it; both in the input's vertex
+//   order and faces (index empty).
+struct MorphStage {
+  std::string name;
+  TriangleMesh mesh;
+  std::vector<int> index;
 };
 
 // One mesh in two shapes: the metamesh's faces and its vertices at t = 0 (on the source, in the
@@ -28,6 +42,7 @@ struct MorphResult {
   MatrixX3d source;
   MatrixX3d target;
   nlohmann::json report;  // counts, seconds per stage, map flips and distortion, warp figures, landmark gap
+  std::vector<MorphStage> stages;  // with MorphOptions::keep_stages
 
   // (1 - t) * source + t * target
   MatrixX3d at(double t) const;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +27,10 @@ struct Parameterization {
   MatrixX3d P;            // row i: input vertex i in the domain; (u, v, 0) for the disk, a unit vector for the sphere
   bool valid = false;     // no flipped or degenerate face (and, on the sphere, covering it once)
   nlohmann::json report;  // method, domain, counts, flips, distortion, seconds, route
+  // The simplified mesh the sphere map started from (empty where the method does not simplify):
+  // faces over its own vertices, and the input index of each of its vertices.
+  MatrixX3i simplified_faces;
+  std::vector<int> simplified_index;
 };
 
 // Parameterizes a sphere- or disk-like mesh with the chosen method and measures the result: the

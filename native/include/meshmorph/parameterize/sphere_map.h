@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "meshmorph/parameterize/sphere_validity.h"
 #include "meshmorph/types.h"
@@ -28,6 +29,11 @@ struct SphereMap {
   SphereValidity validity;  // flips, degenerate faces and coverage of the result
   std::string route;        // which path produced it, in words
   std::size_t coarse_vertices = 0;
+  // The simplified mesh the curvature method started from, before any further collapse to a
+  // tetrahedron: its faces index its own vertices, and simplified_index[i] is the input index of its
+  // vertex i (whose position is the input's: collapses keep positions). Empty for Alexa's method.
+  MatrixX3i simplified_faces;
+  std::vector<int> simplified_index;
   int flattening_rounds = 0;
   std::size_t inserted_by_candidates = 0;  // vertex splits placed by the thesis's candidate rule
   std::size_t inserted_by_bisector = 0;    // vertex splits placed by the fallback near the kept vertex
