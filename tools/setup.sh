@@ -10,7 +10,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   googletest libgtest-dev libbenchmark-dev
   blender libcgal-demo
-  xvfb xauth
+  xvfb xauth libxtst6
 )
 
 missing=()
