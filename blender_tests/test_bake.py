@@ -300,6 +300,22 @@ def test_cancel_creates_nothing():
     assert counts() == before and not results()
 
 
+def test_unexpected_errors_are_reports_too():
+    cow_and_triceratops()
+    before = counts()
+    run = bake.run
+
+    def broken(job, progress=None):
+        raise TypeError("morph(): incompatible function arguments")  # as from a stale compiled module
+
+    bake.run = broken
+    try:
+        expect_error("cow: bake failed (TypeError: morph(): incompatible function arguments)")
+    finally:
+        bake.run = run
+    assert counts() == before
+
+
 FARM_CHECK = r"""
 import sys, bpy, numpy as np
 try:
@@ -380,9 +396,15 @@ def test_stage_previews_show_each_stage_with_the_pairs():
     for pair in PAIRS:  # the pairs meet on the aligned maps
         assert np.linalg.norm(aligned["cow"][pair["source"]] - aligned["triceratops"][pair["target"]]) < 1e-3
     assert np.allclose(np.linalg.norm(coordinates(collection.objects["cow map"].data), axis=1), 1.0, atol=1e-4)
-    markers = collection.objects["cow simplified pairs"]
-    assert len(markers.data.vertices) == 6 * len(PAIRS) and markers.parent == collection.objects["cow simplified"]
-    assert len(collection.objects["cow simplified"].data.vertices) <= 1000
+    simplified, markers = collection.objects["cow simplified"], collection.objects["cow simplified pairs"]
+    assert len(markers.data.vertices) == 6 * len(PAIRS) and markers.parent == simplified
+    assert len(simplified.data.vertices) <= 1000
+    # The markers sit on the simplified shape (its vertices are at input positions): each octahedron's
+    # centre is within a few percent of the shape's size from the simplified surface's vertices.
+    centres = coordinates(markers.data).reshape(-1, 6, 3).mean(axis=1)
+    shape = coordinates(simplified.data)
+    nearest = np.linalg.norm(shape[None] - centres[:, None], axis=2).min(axis=1)
+    assert nearest.max() < 0.08, nearest  # the shape is fitted into a box of size 2
     before = counts()
     assert bpy.ops.meshmorph.stage_previews() == {"FINISHED"}  # replaced, not added
     assert counts() == before and len(bpy.data.collections) == 1

@@ -8,6 +8,7 @@ bake() is the three in a row, for background mode, batch.py and tests.
 
 import threading
 import time
+import traceback
 import types
 from dataclasses import dataclass, field
 
@@ -170,6 +171,16 @@ def bake(context, progress=None):
     return finish(context, job, result), job, result
 
 
+def unexpected(context, error):
+    """A BakeError for an error that is not one of the bake's reasons (a bug, a stale compiled module);
+    the traceback goes to the console for the bug report."""
+    traceback.print_exception(type(error), error, error.__traceback__)
+    source = context.scene.meshmorph.source
+    name = source.name if source is not None else context.scene.name
+    first = str(error).splitlines()[0] if str(error) else ""
+    return BakeError(f"{name}: bake failed ({type(error).__name__}: {first}); see the console")
+
+
 _RUNNING = set()  # the modal bakes in progress (one at a time)
 ABANDON_AFTER_SECONDS = 1.0  # after Esc, how long the modal bake waits for the library to stop
 
@@ -206,6 +217,8 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             obj, job, _ = bake(context, _print_progress if bpy.app.background else None)
         except BakeError as error:
             return self._fail(error)
+        except Exception as error:  # a bug, or a module that does not match api.py: a report, not a traceback
+            return self._fail(unexpected(context, error))
         self._report_all(job.messages)
         return {"FINISHED"}
 
@@ -219,6 +232,8 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             self._job = prepare(context)
         except BakeError as error:
             return self._fail(error)
+        except Exception as error:
+            return self._fail(unexpected(context, error))
         self._cancel = threading.Event()
         self._state = {"fraction": 0.0, "stage": "starting", "result": None, "error": None}
         self._worker = threading.Thread(target=self._work, name="meshmorph bake", daemon=True)
@@ -291,8 +306,7 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
         except BakeError as failure:
             return self._fail(failure)
         except Exception as failure:  # a bug must still end the modal operator cleanly
-            self.report({"ERROR"}, f"{self._job.source_name}: bake failed: {failure!r}")
-            return {"CANCELLED"}
+            return self._fail(unexpected(context, failure))
         self._report_all(self._job.messages)
         return {"FINISHED"}
 
@@ -312,6 +326,9 @@ class MESHMORPH_OT_stage_previews(bpy.types.Operator):
             collection, messages = stages.make_previews(context)
         except BakeError as error:
             self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        except Exception as error:
+            self.report({"ERROR"}, str(unexpected(context, error)))
             return {"CANCELLED"}
         for level, text in messages:
             self.report({level}, text)

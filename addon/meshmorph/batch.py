@@ -153,6 +153,10 @@ def main(argv=None):
     except BatchError as error:
         print(f"meshmorph batch: {error}", file=sys.stderr, flush=True)
         sys.exit(1)
+    except Exception as error:  # a bug or a stale compiled module: still one line and status 1
+        first = str(error).splitlines()[0] if str(error) else ""
+        print(f"meshmorph batch: failed ({type(error).__name__}: {first})", file=sys.stderr, flush=True)
+        sys.exit(1)
 
 
 if __name__ == "__main__":

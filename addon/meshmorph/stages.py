@@ -60,11 +60,12 @@ def compute_stages(job):
         raise bake.BakeError(bake._named(str(error), job)) from error
 
 
-def _fitted(vertices):
-    """Centred and scaled into a box of size 2, for showing shapes of any size side by side."""
+def _fitting(vertices):
+    """The map that centres vertices and scales them into a box of size 2, for showing shapes of any
+    size side by side."""
     low, high = vertices.min(0), vertices.max(0)
     size = float(np.max(high - low)) or 1.0
-    return (vertices - 0.5 * (low + high)) * (2.0 / size)
+    return lambda points: (points - 0.5 * (low + high)) * (2.0 / size)
 
 
 def _octahedra(points, radius):
@@ -105,6 +106,7 @@ def make_previews(context):
     # Beside the inputs, one row per input: simplified, map, aligned map.
     right = max(max((obj.matrix_world @ Vector(corner)).x for corner in obj.bound_box)
                 for obj in (source, target))
+    inputs = {"source": job.source_vertices, "target": job.target_vertices}
     for row, (side, obj, column) in enumerate((("source", source, 0), ("target", target, 1))):
         features = np.array([pair[column] for pair in job.pairs])
         for k, stage in enumerate(("simplified", "map", "aligned")):
@@ -113,9 +115,11 @@ def make_previews(context):
                 continue
             vertices = np.asarray(data["vertices"], dtype=np.float64)
             if stage == "simplified":
-                vertices = _fitted(vertices)
+                # Its vertices sit at input positions, so the pairs are marked where they are on the input
+                # (the library's simplification need not keep the pair vertices).
+                fit = _fitting(vertices)
+                vertices, marked = fit(vertices), fit(inputs[side][features])
                 where = {int(i): n for n, i in enumerate(data["original_index"])}
-                marked = vertices[[where[i] for i in features if i in where]]
             else:
                 marked = vertices[features]
             location = (right + SPACING * (k + 1), 0.0, -SPACING * row)
