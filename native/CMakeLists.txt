@@ -31,7 +31,9 @@ add_library(meshmorph_core STATIC
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(meshmorph_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE OpenMeshCore OpenMeshTools)
+find_package(Threads REQUIRED)  # the morph maps both meshes at once
+target_link_libraries(meshmorph_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE OpenMeshCore OpenMeshTools)
 # -Wno-maybe-uninitialized: OpenMesh's PropertyT::push_back() appends a default-constructed VectorT,
 # whose coordinates are left uninitialized on purpose; GCC 12 flags it, after inlining, in every
 # source that adds a vertex, and a pragma cannot reach that location.

@@ -2,7 +2,7 @@
 
 #include <chrono>
 #include <fstream>
-#include <tuple>
+#include <future>
 
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
@@ -15,16 +15,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// The simplified mesh a sphere map started from, in the input's coordinates (collapses keep positions).
-void keep_simplified(const std::string& side, const VerticesRef& V, const Parameterization& map,
-                     std::vector<MorphStage>& stages) {
-  if (map.simplified_index.empty()) return;
-  MorphStage stage{side + "_simplified", {MatrixX3d(static_cast<Eigen::Index>(map.simplified_index.size()), 3),
-                                          map.simplified_faces},
-                   map.simplified_index};
-  for (std::size_t i = 0; i < map.simplified_index.size(); ++i)
-    stage.mesh.V.row(static_cast<Eigen::Index>(i)) = V.row(map.simplified_index[i]);
-  stages.push_back(std::move(stage));
+// One input's intermediate meshes: the simplified mesh its sphere map started from, in the input's
+// coordinates (collapses keep positions), and its map before and after alignment.
+void keep_stages(const std::string& side, const VerticesRef& V, const FacesRef& F, const Parameterization& map,
+                 const MatrixX3d& aligned, std::vector<MorphStage>& stages) {
+  if (!map.simplified_index.empty()) {
+    MorphStage simplified{side + "_simplified", {MatrixX3d(static_cast<Eigen::Index>(map.simplified_index.size()), 3),
+                                                 map.simplified_faces},
+                          map.simplified_index};
+    for (std::size_t i = 0; i < map.simplified_index.size(); ++i)
+      simplified.mesh.V.row(static_cast<Eigen::Index>(i)) = V.row(map.simplified_index[i]);
+    stages.push_back(std::move(simplified));
+  }
+  stages.push_back({side + "_map", {map.P, MatrixX3i(F)}, {}});
+  stages.push_back({side + "_aligned", {aligned, MatrixX3i(F)}, {}});
 }
 
 }  // namespace
@@ -54,11 +58,18 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                 {"target", {{"vertices", Vt.rows()}, {"faces", Ft.rows()}}}};
   r["seconds"]["validate"] = since(t);
 
-  report_progress(0.1, "parameterize source");
+  report_progress(0.1, "parameterize");
   t = Clock::now();
-  const Parameterization source_map = parameterize(Vs, Fs);
-  report_progress(0.4, "parameterize target");
-  const Parameterization target_map = parameterize(Vt, Ft);
+  // The two maps are independent: the target's is made on a second thread meanwhile.
+  auto target_job = std::async(std::launch::async, [&] { return parameterize(Vt, Ft); });
+  Parameterization source_map;
+  try {
+    source_map = parameterize(Vs, Fs);
+  } catch (...) {
+    target_job.wait();  // the job reads Vt and Ft, which the caller may free once this throws
+    throw;
+  }
+  const Parameterization target_map = target_job.get();
   r["seconds"]["parameterize"] = since(t);
   r["parameterization"] = {{"source", source_map.report}, {"target", target_map.report}};
   MESHMORPH_REQUIRE(source_map.valid && target_map.valid, Error, "a parameterization folded");
@@ -68,13 +79,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
   r["seconds"]["align"] = since(t);
   if (options.keep_stages) {
-    for (const auto& [side, V, F, map, warped] :
-         {std::tuple{std::string("source"), &Vs, &Fs, &source_map, &aligned.source},
-          std::tuple{std::string("target"), &Vt, &Ft, &target_map, &aligned.target}}) {
-      keep_simplified(side, *V, *map, result.stages);
-      result.stages.push_back({side + "_map", {map->P, *F}, {}});
-      result.stages.push_back({side + "_aligned", {*warped, *F}, {}});
-    }
+    keep_stages("source", Vs, Fs, source_map, aligned.source, result.stages);
+    keep_stages("target", Vt, Ft, target_map, aligned.target, result.stages);
   }
   r["alignment"] = {{"pairs", pairs.size()},
                     {"landmark_gap", aligned.landmark_gap},
