@@ -199,7 +199,7 @@ def main():
             label = add_label(scene, f"t = {key.value:.2f}   frame {frame:.1f}",
                               (0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]), low[2] - 0.3))
             bottom.append(render_tile(scene, camera, [morph, label], tiles / f"frame_{frame}.png"))
-            print(f"demo: frame {frame}: Target = {key.value:.3f}")
+            print(f"demo: frame {frame:.2f}: Target = {key.value:.3f}")
             bpy.data.objects.remove(label)
         save_png([np.concatenate(top, axis=1), np.concatenate(bottom, axis=1)], out / "demo.png")
 
