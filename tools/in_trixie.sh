@@ -31,8 +31,9 @@ while IFS= read -r -d '' entry; do
   case $entry in MESHMORPH_*=* | BLENDER_*=*) environment+=("$entry") ;; esac
 done < <(env -0)
 
-# Everything below runs in the new mount namespace; its mounts are private (not propagated back).
-exec unshare --mount --propagation private --fork -- /bin/bash -euo pipefail -c '
+# Everything below runs in the new mount namespace; its mounts are private (not propagated back), and
+# the command is killed if unshare is (a ctest time-out).
+exec unshare --mount --propagation private --fork --kill-child -- /bin/bash -euo pipefail -c '
   root=$1; shift
   nbinds=$1; shift
   for ((i = 0; i < nbinds; i++)); do

@@ -89,4 +89,4 @@ import sys; sys.path.insert(0, '/meshmorph/addon')
 from meshmorph import _meshmorph
 print('trixie: Python', sys.version.split()[0], 'loads', _meshmorph.__file__)"
 touch "$root/.meshmorph-ready"  # what tests/blender43.cmake looks for
-log "ready: $(tools/in_trixie.sh blender --version 2>/dev/null | head -n1) in $root"
+log "ready: $(tools/in_trixie.sh blender --version 2>/dev/null | head -n1) in $root (${SECONDS} s)"
