@@ -193,7 +193,7 @@ def test_world_and_object_space_on_moved_inputs():
 def test_modifiers_applied_only_when_they_keep_the_vertices():
     cow, triceratops = cow_and_triceratops()
     displace = cow.modifiers.new("displace", "DISPLACE")
-    displace.strength = 0.01  # moves vertices, keeps their indices
+    displace.strength = 0.05  # moves vertices, keeps their indices
     inputs = fingerprint(cow)
     obj, job, _ = bake.bake(bpy.context)
     assert any("modifiers applied" in text for _, text in job.messages), job.messages
