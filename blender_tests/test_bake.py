@@ -411,6 +411,33 @@ def test_stage_previews_show_each_stage_with_the_pairs():
     assert (fingerprint(cow), fingerprint(triceratops)) == inputs
     assert not results()
 
+    # A bad input is an ERROR report naming the object, and the previews already there stay.
+    disk = load("mushroom")
+    cow.meshmorph.target = disk
+    before = counts()
+    try:
+        bpy.ops.meshmorph.stage_previews()
+    except RuntimeError as error:
+        assert "cow" in str(error) and "disk-like" in str(error), error
+    else:
+        raise AssertionError("stage previews of a sphere and a disk were made")
+    assert counts() == before and len(bpy.data.collections) == 1
+
+
+def test_disk_inputs_bake_and_preview_without_simplified_stages():
+    mushroom, other = load("mushroom"), load("mushroom")
+    other.name = "mushroom turned"
+    other.rotation_euler = (0.0, 0.0, 0.7)
+    set_up(mushroom, other, [(0, 5, "rim"), (40, 40, "cap")])
+    obj, _, result = bake.bake(bpy.context)
+    assert result["report"]["domain"] == "disk" and len(obj.data.vertices) == result["report"]["metamesh"]["vertices"]
+    assert bpy.ops.meshmorph.stage_previews() == {"FINISHED"}
+    collection = bpy.data.collections["meshmorph stages: mushroom to mushroom turned"]
+    names = sorted(o.name for o in collection.objects if not o.name.endswith(" pairs"))
+    assert names == ["mushroom aligned", "mushroom map", "mushroom turned aligned", "mushroom turned map"], names
+    disk = coordinates(collection.objects["mushroom map"].data)
+    assert np.allclose(disk[:, 2], 0.0) and np.linalg.norm(disk[:, :2], axis=1).max() < 1 + 1e-6
+
 
 def test_registers_the_bake_panel_only_under_the_main_panel():
     assert hasattr(bpy.ops.meshmorph, "bake") and hasattr(bpy.ops.meshmorph, "stage_previews")

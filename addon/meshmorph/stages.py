@@ -1,12 +1,9 @@
 """Stage previews (thesis §VI.4, Figure VI.21): for each input its simplified mesh, its sphere or disk
 map, and the map after the feature pairs are aligned, side by side with the pairs marked.
 
-The stages come from api.morph(..., stages=True) when the library offers it, otherwise from the
-separate calls (simplify, parameterize, align_features) that make the same stages. Everything made
-here has role "PREVIEW" and lives in one collection per source and target, replaced on each run.
+The stages are the morph's own (api.morph(..., stages=True)). Everything made here has role "PREVIEW"
+and lives in one collection per source and target, replaced on each run.
 """
-
-import inspect
 
 import bpy
 import numpy as np
@@ -16,7 +13,6 @@ from . import bake, bake_result
 
 SPACING = 3.0  # between previews, each fitted into a box of size 2
 MARKER_RADIUS = 0.05
-SIMPLIFIED_VERTICES = 1000
 COLORS = {"source": (0.80, 0.55, 0.35, 1.0), "target": (0.40, 0.65, 0.45, 1.0)}
 MARKER_COLOR = (0.9, 0.1, 0.1, 1.0)
 
@@ -28,34 +24,11 @@ def collection_name(source_name, target_name):
 def compute_stages(job):
     """{'source_simplified', 'source_map', 'source_aligned', 'target_...'}; each {'vertices', 'faces'}
     (simplified also 'original_index'); *_simplified absent for disk inputs. map and aligned use the
-    input's vertex indexing."""
+    input's vertex indexing. They are the stages of the morph itself (api.morph(..., stages=True))."""
     api = bake._load_api()
     try:
-        if "stages" in inspect.signature(api.morph).parameters:
-            return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces,
-                             job.pairs, stages=True)["stages"]
-        inputs = {"source": (job.source_vertices, job.source_faces, [p[0] for p in job.pairs]),
-                  "target": (job.target_vertices, job.target_faces, [p[1] for p in job.pairs])}
-        stages, maps, domains = {}, {}, {}
-        for side, (V, F, features) in inputs.items():
-            report = api.info(V, F)
-            api.require_supported(report, side)
-            domains[side] = report["topology"]
-            if report["topology"] == "sphere":
-                small = api.simplify(V, F, min(SIMPLIFIED_VERTICES, len(V)), keep=features)
-                stages[f"{side}_simplified"] = {"vertices": small.vertices, "faces": small.faces,
-                                                "original_index": small.original_index}
-            maps[side], _ = api.parameterize(V, F)
-            stages[f"{side}_map"] = {"vertices": maps[side], "faces": F}
-        if domains["source"] != domains["target"]:
-            raise api.InvalidMeshError(f"the source is {domains['source']}-like but the target is "
-                                       f"{domains['target']}-like; both must be closed or both disk-like")
-        domain = domains["source"]
-        aligned = api.align_features(maps["source"], job.source_faces, maps["target"], job.target_faces, job.pairs,
-                                     domain=domain)
-        for side, (V, F, _) in inputs.items():
-            stages[f"{side}_aligned"] = {"vertices": aligned[side], "faces": F}
-        return stages
+        return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
+                         stages=True, progress=bake._print_progress if bpy.app.background else None)["stages"]
     except (api.Error, ValueError) as error:
         raise bake.BakeError(bake._named(str(error), job)) from error
 
