@@ -35,3 +35,11 @@ add_executable(meshmorph_bench_warp bench_warp.cpp)
 target_link_libraries(meshmorph_bench_warp PRIVATE meshmorph_bench_support meshmorph_core)
 target_compile_options(meshmorph_bench_warp PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_bench_warp PRIVATE _USE_MATH_DEFINES)
+
+# meshmorph_bench_morph: the end-to-end morph on real pairs (Table VI.1 form) and the speed and memory
+# targets of issue 5, each morph in a child process, against a Cholesky floor (see README.md). Public
+# headers only.
+add_executable(meshmorph_bench_morph bench_morph.cpp)
+target_link_libraries(meshmorph_bench_morph PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_bench_morph PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_morph PRIVATE MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
