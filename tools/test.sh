@@ -14,6 +14,7 @@ cmake --build build -j"$jobs"
 # The benchmark must keep building and running; its figures come from the full run (native/bench).
 ./build/native/bench/meshmorph_bench_simplify --quick
 ./build/native/bench/meshmorph_bench_param --quick
+./build/native/bench/meshmorph_bench_morph --quick
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHMORPH_SANITIZE=ON \
   -DMESHMORPH_PYTHON=OFF -DMESHMORPH_BENCH=OFF
