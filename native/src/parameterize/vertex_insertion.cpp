@@ -56,6 +56,23 @@ double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const
   return worst;
 }
 
+// quality(c, ...) when it is above `bound`, else some value <= bound: the candidate search only asks
+// whether a candidate beats the best so far, so a face whose angle is already too small ends the test
+// before the orientation of the rest is checked (the same answers as quality, a fraction of the work).
+double quality_above(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const std::vector<Vec3>& ring_points,
+                     double bound) {
+  double worst = 1.0;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const double s = sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]);
+    if (s <= bound) return s;
+    worst = std::min(worst, s);
+  }
+  for (std::size_t k = 0; k < ring.size(); ++k)
+    if (classify_spherical_triangle(c, ring_points[2 * k], ring_points[2 * k + 1]) != TriangleSign::kPositive)
+      return -std::numeric_limits<double>::infinity();
+  return worst;
+}
+
 // Inside the wedge of faces that moved from `kept` to the new vertex, along its angular bisector,
 // ever closer to `kept`: for a small enough step every face at the new vertex is positive.
 bool place_on_bisector(const Vec3& kept, int kept_index, const std::vector<std::array<int, 2>>& ring,
@@ -156,7 +173,7 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
           const int l = kLevels - i - j;
           if (i == kLevels || j == kLevels || l == kLevels) continue;  // the corners themselves
           const Vec3 candidate = (i * kept + j * a + l * b).normalized();
-          const double q = quality(candidate, ring, ring_points);
+          const double q = quality_above(candidate, ring, ring_points, best_quality);
           if (q > best_quality) {
             best_quality = q;
             best = candidate;
