@@ -381,8 +381,9 @@ std::pair<TriangleMesh, TriangleMesh> input_meshes(const Options& options, const
   return {prepare(options, c.source), prepare(options, c.target)};
 }
 
-// CPU time of this process (user + system): on a machine shared with other work the wall clock of a
-// single-threaded run stretches with the load, its CPU time much less.
+// CPU time of this process (user + system, all threads): on a machine shared with other work the wall
+// clock stretches with the load, CPU time much less. Once morph() maps both inputs on two threads, CPU
+// time is the sum of both, so judging a limit on it is the stricter reading.
 double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -564,7 +565,7 @@ void print_table_header(const Options& options) {
   std::printf("  of the metamesh at t = 0 to the source and at t = 1 to the target, %% of that input's bbox diagonal;\n");
   std::printf("gap = landmark gap after alignment (domain units); valid = validate_mesh of the metamesh at t = 0 / t = 1\n");
   std::printf("  (ok: same kind as the inputs, no degenerate face; else the kind, or N degenerate faces as Ndeg);\n");
-  std::printf("  s, cpu s = median wall and CPU seconds of morph();\n");
+  std::printf("  s, cpu s = median wall and CPU seconds (all threads) of morph();\n");
   std::printf("  MiB = the largest peak resident size of a child running one morph; np = pairs.\n\n");
   std::printf("%-29s %6s %6s %7s %7s %6s %5s %5s %6s %8s %7s %-14s %7s %7s %5s %3s\n", "pair", "N_s", "N_t", "N_s+N_t",
               "N_mm", "ratio", "depth", "crowd", "H0 %", "H1 %", "gap", "valid", "s", "cpu s", "MiB", "np");
