@@ -7,6 +7,11 @@ jobs=$(nproc)
 
 ./tools/setup.sh
 
+# Blender 4.3 (Debian trixie in /var/cache/meshmorph/trixie, made or refreshed by tools/trixie.sh):
+# the build below then also makes the Python 3.13 module and ctest runs the Blender tests in 4.3 too.
+./tools/trixie.sh
+export MESHMORPH_BLENDER43=ON
+
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 (cd build && ctest --output-on-failure --no-tests=error -j"$jobs")
