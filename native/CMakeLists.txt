@@ -22,6 +22,7 @@ add_library(meshmorph_core STATIC
   src/warp/align_features.cpp
   src/metamesh/locate_points.cpp
   src/metamesh/refinement.cpp
+  src/metamesh/rim_polygon.cpp
   src/metamesh/source_lookup.cpp
   src/metamesh/pseudo_metamesh.cpp
   src/metamesh/surface_distance.cpp

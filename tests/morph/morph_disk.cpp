@@ -147,6 +147,16 @@ TEST(MorphDisk, RealDiskToItsSimplification) {
   expect_disk_morph(coarse, lion, pairs_by_map_position(coarse, lion));
 }
 
+// Rims of very different fineness (nefertiti has 299 vertices, lion-head 8,356; mannequin-devil's
+// rim is another polygon again): the metamesh's rim must still lie on both rims without flat faces.
+TEST(MorphDisk, RealDisksWithVeryDifferentRims) {
+  const TriangleMesh nefertiti = test::load_real_mesh("nefertiti");
+  const TriangleMesh lion = test::load_real_mesh("lion-head");
+  const TriangleMesh devil = test::load_real_mesh("mannequin-devil");
+  expect_disk_morph(nefertiti, lion, pairs_by_map_position(nefertiti, lion));
+  expect_disk_morph(lion, devil, pairs_by_map_position(lion, devil));
+}
+
 TEST(MorphDisk, RealDiskToGeneratedDisk) {
   const TriangleMesh mushroom = test::load_real_mesh("mushroom");
   const TriangleMesh grid = test::disk_grid(24);

@@ -5,6 +5,7 @@
 #include "detail/closest_point.h"
 #include "meshmorph/metamesh/surface_distance.h"
 #include "metamesh/refinement.h"
+#include "metamesh/rim_polygon.h"
 #include "metamesh/source_lookup.h"
 
 namespace meshmorph {
@@ -12,6 +13,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 using detail::MetameshRefinement;
+using detail::RimPolygon;
 using detail::SourceLookup;
 
 MatrixX3d to_matrix(const std::vector<Vec3>& points) {
@@ -27,20 +29,37 @@ struct SourceSamples {
   Eigen::Index vertices = 0;  // rows below this are the source's vertices
 };
 
-SourceSamples source_samples(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, WarpDomain domain) {
+SourceSamples source_samples(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, WarpDomain domain,
+                             const SourceLookup& lookup, bool with_centroids) {
   SourceSamples s;
   s.vertices = Vs.rows();
-  s.Q.resize(Vs.rows() + Fs.rows(), 3);
-  s.P.resize(Vs.rows() + Fs.rows(), 3);
-  s.Q.topRows(Vs.rows()) = Ss;
+  const Eigen::Index n = Vs.rows() + (with_centroids ? Fs.rows() : 0);
+  s.Q.resize(n, 3);
+  s.P.resize(n, 3);
   s.P.topRows(Vs.rows()) = Vs;
-  for (Eigen::Index f = 0; f < Fs.rows(); ++f) {
+  for (Eigen::Index v = 0; v < Vs.rows(); ++v) s.Q.row(v) = lookup.to_target_domain(Ss.row(v).transpose()).transpose();
+  for (Eigen::Index f = 0; f < n - Vs.rows(); ++f) {
     Vec3 q = (Ss.row(Fs(f, 0)) + Ss.row(Fs(f, 1)) + Ss.row(Fs(f, 2))).transpose() / 3.0;
     if (domain == WarpDomain::kSphere) q.normalize();
-    s.Q.row(Vs.rows() + f) = q.transpose();
+    s.Q.row(Vs.rows() + f) = lookup.to_target_domain(q).transpose();
     s.P.row(Vs.rows() + f) = (Vs.row(Fs(f, 0)) + Vs.row(Fs(f, 1)) + Vs.row(Fs(f, 2))) / 3.0;
   }
   return s;
+}
+
+// On the disk, every rim vertex of the source becomes a rim vertex of the metamesh, so that at t = 0
+// its rim runs through the source's rim corners (and at t = 1 along the target's rim edges).
+void insert_source_rim(MetameshRefinement& mesh, const VerticesRef& St, const FacesRef& Ft, const VerticesRef& Ss,
+                       const FacesRef& Fs, const SourceLookup& lookup) {
+  const RimPolygon target_rim(St, Ft), source_rim(Ss, Fs);
+  if (target_rim.empty()) return;
+  std::vector<MetameshRefinement::RimPoint> points;
+  for (const int v : source_rim.vertices()) {
+    const Vec3 q = lookup.to_target_domain(Ss.row(v).transpose());
+    const RimPolygon::Crossing c = target_rim.crossing(detail::angle_on_disk(q));
+    points.push_back({c.from, c.to, c.s, q});
+  }
+  mesh.insert_on_rim(points);
 }
 
 // The thesis's rule (§VI.3): 1-to-4 splits until no face holds two source vertices, or the depth limit.
@@ -99,7 +118,7 @@ class ErrorRefinement {
         tolerance_(tolerance), max_depth_(max_depth) {}
 
   void check_faces_from(std::size_t first, MetameshRefinement& mesh, PseudoMetamesh& out) {
-    constexpr double kSliverBarycentric = 0.1;
+    constexpr double kSliverBarycentric = 0.1, kFlatBarycentric = 1e-3;
     for (std::size_t f = first; f < mesh.faces().size(); ++f) {
       for (std::size_t v = source_position_.size(); v < mesh.param().size(); ++v)
         source_position_.push_back(on_source_.position(mesh.param()[v], mesh.on_boundary(static_cast<int>(v))));
@@ -121,11 +140,15 @@ class ErrorRefinement {
           farthest = d, far = p;
       }
       if (far >= 0) {
-        if (mesh.barycentric_of(f, far).minCoeff() >= kSliverBarycentric || !can_split) {
+        // At the depth limit a sample is still inserted, unless it would make a flat face.
+        const double w = mesh.barycentric_of(f, far).minCoeff();
+        if (w >= kSliverBarycentric || (!can_split && w >= kFlatBarycentric)) {
           mesh.insert_sample(f, far);
           ++out.inserted_vertices;
-        } else {
+        } else if (can_split) {
           bisect(f, mesh, out);
+        } else {
+          ++out.coarse_faces;
         }
       } else if (distance_to_source_((a + b + c) / 3.0) > tolerance_) {
         if (can_split)
@@ -165,18 +188,22 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
                                      const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& St,
                                      WarpDomain domain, const MetameshOptions& options) {
   const bool refine_by_error = options.max_error_percent > 0;
+  const SourceLookup on_source(Vs, Fs, Ss, St, Ft, domain);
   // Without error-driven refinement only the source's vertices are held (the thesis's construction).
-  const SourceSamples samples =
-      refine_by_error ? source_samples(Vs, Fs, Ss, domain) : SourceSamples{MatrixX3d(Ss), MatrixX3d(Vs), Vs.rows()};
+  const SourceSamples samples = source_samples(Vs, Fs, Ss, domain, on_source, refine_by_error);
   MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);
   PseudoMetamesh out;
+  if (domain == WarpDomain::kDisk) insert_source_rim(mesh, St, Ft, Ss, Fs, on_source);
 
   // Each sample into the target face that holds it.
-  const std::vector<SurfacePoint> located = locate_points(St, Ft, samples.Q, domain);
-  for (std::size_t p = 0; p < located.size(); ++p) mesh.faces()[located[p].face].points.push_back(static_cast<int>(p));
+  std::vector<std::size_t> live;  // the rim's fans replaced some of the target's faces
+  for (std::size_t f = 0; f < mesh.faces().size(); ++f)
+    if (mesh.faces()[f].alive) live.push_back(f);
+  const std::vector<SurfacePoint> located = locate_points(to_matrix(mesh.param()), mesh.live_faces(), samples.Q, domain);
+  for (std::size_t p = 0; p < located.size(); ++p)
+    mesh.faces()[live[static_cast<std::size_t>(located[p].face)]].points.push_back(static_cast<int>(p));
   split_until_one_vertex_each(mesh, samples.vertices, options.max_depth, out);
 
-  const SourceLookup on_source(Vs, Fs, Ss, domain);
   if (domain == WarpDomain::kDisk) split_rim_ears(mesh, out);
   if (refine_by_error) {
     const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();

@@ -35,14 +35,14 @@ Vec3 MetameshRefinement::barycentric_of(std::size_t f, int p) const {
   return barycentric(param_[v[0]], param_[v[1]], param_[v[2]], Q_.row(p).transpose(), domain_);
 }
 
-template <std::size_t N>
-void MetameshRefinement::replace(std::size_t f, const std::array<std::array<int, 3>, N>& children, int halvings) {
-  std::array<std::vector<int>, N> held;
+template <typename Children>
+void MetameshRefinement::replace(std::size_t f, const Children& children, int halvings) {
+  std::vector<std::vector<int>> held(children.size());
   for (const int p : faces_[f].points) {
     const Vec3 q = Q_.row(p).transpose();
     std::size_t best = 0;
     double best_min = -1e300;
-    for (std::size_t k = 0; k < N; ++k) {
+    for (std::size_t k = 0; k < children.size(); ++k) {
       const auto& t = children[k];
       const double m = barycentric(param_[t[0]], param_[t[1]], param_[t[2]], q, domain_).minCoeff();
       if (m > best_min) best_min = m, best = k;
@@ -51,7 +51,59 @@ void MetameshRefinement::replace(std::size_t f, const std::array<std::array<int,
   }
   faces_[f].alive = false;
   faces_[f].points.clear();
-  for (std::size_t k = 0; k < N; ++k) faces_.push_back({children[k], halvings, std::move(held[k]), true});
+  for (std::size_t k = 0; k < children.size(); ++k) faces_.push_back({children[k], halvings, std::move(held[k]), true});
+}
+
+std::vector<int> MetameshRefinement::insert_on_rim(const std::vector<RimPoint>& points) {
+  // The face of each rim edge, with the edge's direction in it.
+  std::unordered_map<long long, std::size_t> face_of;
+  for (std::size_t f = 0; f < faces_.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (boundary_edges_.count(key(faces_[f].v[k], faces_[f].v[(k + 1) % 3]))) face_of[key(faces_[f].v[k], faces_[f].v[(k + 1) % 3])] = f;
+  std::unordered_map<long long, std::vector<std::size_t>> on_edge;  // indices into points
+  for (std::size_t i = 0; i < points.size(); ++i) on_edge[key(points[i].from, points[i].to)].push_back(i);
+
+  std::vector<int> made(points.size(), -1);
+  for (auto& [edge, indices] : on_edge) {
+    const auto found = face_of.find(edge);
+    if (found == face_of.end()) continue;
+    std::size_t f = found->second;
+    // An ear has two rim edges; once one is fanned, the other is in the fan's last face.
+    auto has_edge = [&](const Face& face) {
+      for (int k = 0; k < 3; ++k)
+        if (key(face.v[k], face.v[(k + 1) % 3]) == edge) return true;
+      return false;
+    };
+    for (std::size_t g = faces_.size(); !faces_[f].alive && g-- > 0;)
+      if (faces_[g].alive && has_edge(faces_[g])) f = g;
+    const auto v = faces_[f].v;
+    int k = 0;
+    while (key(v[k], v[(k + 1) % 3]) != edge) ++k;
+    const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+    // Fractions from a towards b, in order along the edge.
+    std::vector<std::pair<double, std::size_t>> along;
+    for (const std::size_t i : indices) along.push_back({points[i].from == a ? points[i].s : 1.0 - points[i].s, i});
+    std::sort(along.begin(), along.end());
+    std::vector<int> chain{a};
+    for (const auto& [s, i] : along) {
+      if (s <= 1e-9 || s >= 1 - 1e-9) continue;  // on a corner already
+      const int m = static_cast<int>(param_.size());
+      param_.push_back(points[i].q);
+      target_.push_back((1 - s) * target_[a] + s * target_[b]);
+      on_boundary_.push_back(1);
+      made[i] = m;
+      chain.push_back(m);
+    }
+    chain.push_back(b);
+    boundary_edges_.erase(edge);
+    std::vector<std::array<int, 3>> fan;
+    for (std::size_t j = 0; j + 1 < chain.size(); ++j) {
+      boundary_edges_.insert(key(chain[j], chain[j + 1]));
+      fan.push_back({chain[j], chain[j + 1], c});
+    }
+    if (fan.size() > 1) replace(f, fan, faces_[f].halvings);
+  }
+  return made;
 }
 
 void MetameshRefinement::red_split(std::size_t f) {

@@ -51,6 +51,16 @@ class MetameshRefinement {
   // 1-to-4 at the edge midpoints; the children keep the face's orientation.
   void red_split(std::size_t f);
 
+  // New rim vertices on the target's rim edges, made before any split: each at domain point q, the
+  // fraction s of the way along the rim edge from target vertex `from` to `to`. Each rim face becomes
+  // a fan around its inner corner. Returns the new vertices' indices in the order given.
+  struct RimPoint {
+    int from, to;
+    double s;
+    Eigen::Vector3d q;
+  };
+  std::vector<int> insert_on_rim(const std::vector<RimPoint>& points);
+
   // Halves face f at the midpoint of its edge from corner `edge` to the next (a generation deeper);
   // the neighbour across that edge is left with a T-junction until close_t_junctions.
   void bisect(std::size_t f, int edge);
@@ -80,8 +90,8 @@ class MetameshRefinement {
   void green_split(std::size_t f, int edge);
   void blue_split(std::size_t f, int unsplit_edge);
   // Replaces face f by the children, each holding the samples of f that lie in it.
-  template <std::size_t N>
-  void replace(std::size_t f, const std::array<std::array<int, 3>, N>& children, int halvings);
+  template <typename Children>
+  void replace(std::size_t f, const Children& children, int halvings);
 
   WarpDomain domain_;
   MatrixX3d Q_;

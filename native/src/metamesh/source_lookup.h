@@ -1,44 +1,49 @@
 #pragma once
 // Where a point of the common domain lies on the source mesh (thesis VI.1): through the source's
-// aligned map, and, for a point on the rim of a disk, along the source's rim at the same angle, so
-// that the metamesh's boundary lies on the source's boundary at t = 0. (The two maps' rims are
-// different polygons inscribed in the circle; locating a rim point of the target's polygon inside the
-// source's map would put it slightly inside the source, or outside it.)
+// aligned map. On the disk the two maps' rims are different polygons inscribed in the circle, so a
+// point of the target's domain near the rim is first carried into the source's along its ray from
+// the centre (scaled towards the ratio of the two rims' radii at its angle): rim to rim, inside to
+// inside, and the identity farther in, where the aligned features are. Without
+// it a rim point of the metamesh would land slightly inside the source, or outside it, where
+// clamping lays faces flat along the source's rim.
 
 #include <unordered_map>
-#include <vector>
 
 #include <Eigen/Core>
 
 #include "meshmorph/metamesh/locate_points.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
+#include "metamesh/rim_polygon.h"
 
 namespace meshmorph::detail {
 
 class SourceLookup {
  public:
-  // @param[in] Vs, Fs  the source mesh; Ss its aligned map (all three must outlive this object)
-  SourceLookup(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, WarpDomain domain);
+  // @param[in] Vs, Fs  the source mesh and Ss its aligned map; St, Ft the target's aligned map
+  //                    (Vs and Fs must outlive this object)
+  SourceLookup(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, const VerticesRef& St,
+               const FacesRef& Ft, WarpDomain domain);
 
-  // @param[in] q        a point of the domain
-  // @param[in] on_rim   whether q is on the rim of the disk (ignored on the sphere)
+  // A point of the source's domain in the target's, and back (the identity on the sphere; on the disk
+  // the identity inside 90 % of the rim's radius).
+  Eigen::Vector3d to_target_domain(const Eigen::Vector3d& q) const;
+  Eigen::Vector3d to_source_domain(const Eigen::Vector3d& q) const;
+
+  // @param[in] q       a point of the target's domain (where the metamesh lives)
+  // @param[in] on_rim  whether q is on the rim of the disk: it then goes to the source's rim exactly
   SurfacePoint locate(const Eigen::Vector3d& q, bool on_rim) const;
   Eigen::Vector3d position(const Eigen::Vector3d& q, bool on_rim) const;
 
  private:
-  struct RimVertex {
-    double angle;
-    int vertex;
-  };
-  SurfacePoint locate_on_rim(const Eigen::Vector3d& q) const;
+  double radial_scale(double angle, double r) const;
 
   VerticesRef Vs_;
   FacesRef Fs_;
   WarpDomain domain_;
   PointLocator in_map_;
-  std::vector<RimVertex> rim_;                      // the source's boundary vertices by angle on the disk
-  std::unordered_map<long long, int> rim_face_;     // the face of each boundary edge
+  RimPolygon source_rim_, target_rim_;
+  std::unordered_map<long long, int> rim_face_;  // the source face of each rim edge
 };
 
 }  // namespace meshmorph::detail
