@@ -150,7 +150,7 @@ class ErrorRefinement {
         } else {
           ++out.coarse_faces;
         }
-      } else if (distance_to_source_((a + b + c) / 3.0) > tolerance_) {
+      } else if (centroid_may_be_far(a, b, c) && distance_to_source_((a + b + c) / 3.0) > tolerance_) {
         if (can_split)
           bisect(f, mesh, out);
         else
@@ -160,6 +160,14 @@ class ErrorRefinement {
   }
 
  private:
+  // The corners lie on the source surface, so the centroid is no farther from it than from the
+  // nearest corner: small faces need no search.
+  bool centroid_may_be_far(const Vec3& a, const Vec3& b, const Vec3& c) const {
+    const Vec3 centre = (a + b + c) / 3.0;
+    return std::min({(centre - a).squaredNorm(), (centre - b).squaredNorm(), (centre - c).squaredNorm()}) >
+           tolerance_ * tolerance_;
+  }
+
   // Halves the face's longest edge on the domain (Rivara's rule, under which faces shrink; halving
   // the edge longest at t = 0 instead can leave one edge unsplit forever where the map stretches).
   void bisect(std::size_t f, MetameshRefinement& mesh, PseudoMetamesh& out) {
