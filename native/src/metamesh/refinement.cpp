@@ -36,10 +36,19 @@ Vec3 MetameshRefinement::barycentric_of(std::size_t f, int p) const {
 }
 
 template <typename Children>
-void MetameshRefinement::replace(std::size_t f, const Children& children, int halvings) {
+void MetameshRefinement::replace(std::size_t f, const Children& children, int halvings, int (*guess)(const Vec3&)) {
   std::vector<std::vector<int>> held(children.size());
+  const auto& parent = faces_[f].v;
   for (const int p : faces_[f].points) {
     const Vec3 q = Q_.row(p).transpose();
+    if (guess) {  // the likely child first: one test instead of one per child, when it holds q
+      const int k = guess(barycentric(param_[parent[0]], param_[parent[1]], param_[parent[2]], q, domain_));
+      const auto& t = children[static_cast<std::size_t>(k)];
+      if (barycentric(param_[t[0]], param_[t[1]], param_[t[2]], q, domain_).minCoeff() >= 0) {
+        held[static_cast<std::size_t>(k)].push_back(p);
+        continue;
+      }
+    }
     std::size_t best = 0;
     double best_min = -1e300;
     for (std::size_t k = 0; k < children.size(); ++k) {
@@ -110,7 +119,10 @@ void MetameshRefinement::red_split(std::size_t f) {
   const auto [a, b, c] = faces_[f].v;
   const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
   const std::array<std::array<int, 3>, 4> children{{{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}};
-  replace(f, children, faces_[f].halvings + 2);
+  // In the plane the child holding a point follows from its barycentric coordinates in the parent
+  // (a corner child where one is at least 1/2, else the middle); on the sphere nearly always.
+  auto child_of = [](const Vec3& w) { return w[0] >= 0.5 ? 0 : w[1] >= 0.5 ? 1 : w[2] >= 0.5 ? 2 : 3; };
+  replace(f, children, faces_[f].halvings + 2, +child_of);
   ++red_;
 }
 

@@ -90,8 +90,9 @@ class MetameshRefinement {
   void green_split(std::size_t f, int edge);
   void blue_split(std::size_t f, int unsplit_edge);
   // Replaces face f by the children, each holding the samples of f that lie in it.
+  // `guess`, given a point's barycentric coordinates in f, names the child likely to hold it.
   template <typename Children>
-  void replace(std::size_t f, const Children& children, int halvings);
+  void replace(std::size_t f, const Children& children, int halvings, int (*guess)(const Eigen::Vector3d&) = nullptr);
 
   WarpDomain domain_;
   MatrixX3d Q_;
