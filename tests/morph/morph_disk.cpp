@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
 #include "meshmorph/parameterize/disk_map.h"
 #include "meshmorph/simplify/simplify.h"
@@ -155,6 +156,21 @@ TEST(MorphDisk, RealDisksWithVeryDifferentRims) {
   const TriangleMesh devil = test::load_real_mesh("mannequin-devil");
   expect_disk_morph(nefertiti, lion, pairs_by_map_position(nefertiti, lion));
   expect_disk_morph(lion, devil, pairs_by_map_position(lion, devil));
+}
+
+// A rim feature paired with an inner one would pull the rim off the circle: refused, naming the pair.
+TEST(MorphDisk, ARimFeatureMustPairWithARimFeature) {
+  const TriangleMesh mushroom = test::load_real_mesh("mushroom");
+  const TriangleMesh grid = test::disk_grid(24);
+  const DiskMap s = map_to_disk(mushroom.V, mushroom.F), t = map_to_disk(grid.V, grid.F);
+  const std::vector<FeaturePair> mixed = {{nearest_on_map(s, 1, 0, true), nearest_on_map(t, 0.5, 0, false), "lip"}};
+  try {
+    morph(mushroom.V, mushroom.F, grid.V, grid.F, mixed);
+    FAIL() << "a rim vertex paired with an inner one was accepted";
+  } catch (const InvalidPairsError& e) {
+    EXPECT_NE(std::string(e.what()).find("'lip': source vertex"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("is on the boundary but target vertex"), std::string::npos) << e.what();
+  }
 }
 
 TEST(MorphDisk, RealDiskToGeneratedDisk) {
