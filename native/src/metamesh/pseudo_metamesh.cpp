@@ -192,6 +192,11 @@ class ErrorRefinement {
 
 }  // namespace
 
+// The error-driven refinement may go this many 1-to-4 levels below the thesis's depth limit: where
+// the source's map is far denser than the target's, the limit leaves faces crowded with source
+// vertices, and two more levels bring them within the tolerance (dino -> camel: 0.65 % -> 0.45 %).
+constexpr int kErrorDepthAllowance = 2;
+
 PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss,
                                      const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& St,
                                      WarpDomain domain, const MetameshOptions& options) {
@@ -216,7 +221,7 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
   if (refine_by_error) {
     const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();
     ErrorRefinement refinement(Vs, Fs, samples, on_source, options.max_error_percent / 100.0 * diagonal,
-                               options.max_depth);
+                               options.max_depth + kErrorDepthAllowance);
     // Closing T-junctions makes new faces, which are checked in turn, until closing adds none.
     std::size_t checked = 0;
     for (;;) {
