@@ -50,11 +50,4 @@ class MESHMORPH_OT_check_mesh(bpy.types.Operator):
 CLASSES = (MESHMORPH_OT_check_mesh,)
 
 
-def register():
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(CLASSES)

@@ -331,11 +331,4 @@ CLASSES = (MESHMORPH_OT_pair_add_selected, MESHMORPH_OT_pair_remove, MESHMORPH_O
            MESHMORPH_OT_pairs_mirror, MESHMORPH_OT_pairs_import, MESHMORPH_OT_pairs_export)
 
 
-def register():
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
-
-
-def unregister():
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)
+register, unregister = bpy.utils.register_classes_factory(CLASSES)

@@ -242,12 +242,10 @@ class MESHMORPH_OT_pick_pairs(bpy.types.Operator):
 CLASSES = (MESHMORPH_OT_pick_pairs,)
 
 
-def register():
-    for cls in CLASSES:
-        bpy.utils.register_class(cls)
+_register_classes, _unregister_classes = bpy.utils.register_classes_factory(CLASSES)
+register = _register_classes
 
 
 def unregister():
     PENDING.clear()
-    for cls in reversed(CLASSES):
-        bpy.utils.unregister_class(cls)
+    _unregister_classes()
