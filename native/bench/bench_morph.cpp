@@ -423,15 +423,7 @@ json morph_once(const Options& options, const Case& c, const Inputs& in) {
 double laplacian_floor_seconds(const TriangleMesh& mesh) {
   using Sparse = Eigen::SparseMatrix<double>;
   const Eigen::Index n = mesh.V.rows();
-  std::vector<std::pair<int, int>> edges;
-  edges.reserve(static_cast<std::size_t>(3 * mesh.F.rows()));
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-      edges.emplace_back(std::min(a, b), std::max(a, b));
-    }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<std::pair<int, int>> edges = meshmorph::bench::unique_edges(mesh.F);
   std::vector<Eigen::Triplet<double>> entries;
   for (const auto& [a, b] : edges) {
     if (a > 0) {

@@ -270,14 +270,7 @@ struct UniformLaplacianFloor {
 
   explicit UniformLaplacianFloor(const TriangleMesh& mesh) {
     const Eigen::Index n = mesh.V.rows();
-    std::vector<std::pair<int, int>> edges;
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-        edges.emplace_back(std::min(a, b), std::max(a, b));
-      }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const std::vector<std::pair<int, int>> edges = meshmorph::bench::unique_edges(mesh.F);
     std::vector<Eigen::Triplet<double>> entries;
     for (const auto& [a, b] : edges) {
       for (const int v : {a, b})
@@ -478,14 +471,7 @@ struct ElrpFloor {
     int m = 0;
     for (int& u : unknown)
       if (u == 0) u = m++;
-    std::vector<std::pair<int, int>> edges;
-    for (Eigen::Index f = 0; f < mesh.F.rows(); ++f)
-      for (int k = 0; k < 3; ++k) {
-        const int a = mesh.F(f, k), b = mesh.F(f, (k + 1) % 3);
-        edges.emplace_back(std::min(a, b), std::max(a, b));
-      }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    const std::vector<std::pair<int, int>> edges = meshmorph::bench::unique_edges(mesh.F);
     std::vector<Eigen::Triplet<double>> entries;
     rhs = Eigen::MatrixXd::Zero(m, 2);
     for (const auto& [a, b] : edges) {

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "meshmorph/types.h"
@@ -43,5 +44,8 @@ void print_machine_and_build();
 // replaced by four with the same orientation. Topology is kept, so the result is as valid as the input;
 // a boundary edge gets one midpoint, so a disk stays a disk.
 TriangleMesh subdivide_midpoints(const TriangleMesh& in);
+
+// Each edge of the faces once, as (smaller, larger) vertex index, sorted: for the floors' Laplacians.
+std::vector<std::pair<int, int>> unique_edges(const MatrixX3i& F);
 
 }  // namespace meshmorph::bench
