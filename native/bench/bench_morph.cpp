@@ -31,6 +31,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <new>
@@ -664,6 +665,11 @@ Inputs prepare_large(const Options& options, const Case& c, const std::filesyste
       for (const FeaturePair& p : chosen.pairs) pairs.push_back({p.source, p.target, p.name});
       out["pairs"] = pairs;
       out["dropped"] = chosen.dropped;
+      // Beside the meshes in the pairs JSON format, so that the case reruns with `meshmorph morph`.
+      json file = json::object();
+      file["pairs"] = json::array();
+      for (const FeaturePair& p : chosen.pairs) file["pairs"].push_back({{"source", p.source}, {"target", p.target}, {"name", p.name}});
+      std::ofstream(folder / "pairs.json") << file.dump(2) << "\n";
     });
     return out;
   });

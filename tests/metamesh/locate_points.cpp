@@ -1,5 +1,5 @@
-// Tests of meshmorph/metamesh/locate_points.h: every point is found in a face that contains it, and
-// the barycentric coordinates rebuild it.
+// Tests of meshmorph/metamesh/locate_points.h: every point is found in a face that contains it, with
+// or without a hint to walk from, and the barycentric coordinates rebuild it.
 
 #include "meshmorph/metamesh/locate_points.h"
 
@@ -46,6 +46,38 @@ TEST(LocatePoints, RandomPointsOnARealSphereMap) {
   const TriangleMesh cow = test::load_real_mesh("cow");
   const SphereMap map = map_to_sphere(cow.V, cow.F);
   expect_located_on_sphere(map.S, cow.F, random_sphere_points(3000, 2));
+}
+
+// A walk from a hint ends in a face that holds the point, wherever the hint is: near (the face of
+// the point before, as the metamesh asks), far, or on the other side of the sphere (the grid then).
+TEST(LocatePoints, WalkFromAHintFindsAFaceHoldingThePoint) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SphereMap map = map_to_sphere(cow.V, cow.F);
+  const PointLocator locator(map.S, cow.F, WarpDomain::kSphere);
+  // A path of nearby points: each a small step from the one before.
+  MatrixX3d Q = random_sphere_points(1, 4);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  std::uniform_int_distribution<int> any_face(0, static_cast<int>(cow.F.rows()) - 1);
+  for (int i = 1; i < 3000; ++i) {
+    Q.conservativeResize(i + 1, 3);
+    Q.row(i) = (Q.row(i - 1) + 0.02 * Eigen::RowVector3d(normal(rng), normal(rng), normal(rng))).normalized();
+  }
+  int previous = -1;
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+    const Eigen::Vector3d q = Q.row(i).transpose();
+    for (const int hint : {previous, any_face(rng)}) {
+      const SurfacePoint p = locator.locate(q, hint);
+      ASSERT_GE(p.face, 0);
+      EXPECT_GE(p.bary.minCoeff(), 0.0);
+      EXPECT_NEAR(p.bary.sum(), 1.0, 1e-12);
+      const Eigen::Vector3d flat = p.bary[0] * map.S.row(cow.F(p.face, 0)).transpose() +
+                                   p.bary[1] * map.S.row(cow.F(p.face, 1)).transpose() +
+                                   p.bary[2] * map.S.row(cow.F(p.face, 2)).transpose();
+      EXPECT_LT((flat.normalized() - q).norm(), 1e-9) << "point " << i << " from face " << hint;
+    }
+    previous = locator.locate(q).face;
+  }
 }
 
 TEST(LocatePoints, PointsInADiskMap) {

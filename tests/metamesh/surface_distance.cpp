@@ -1,5 +1,6 @@
-// Tests of meshmorph/metamesh/surface_distance.h: the grid search agrees with a brute-force scan, and
-// the Hausdorff distance is zero for a surface against itself.
+// Tests of meshmorph/metamesh/surface_distance.h: the grid search agrees with a brute-force scan and
+// with the distance to each face, `within` with the distance, and the Hausdorff distance is zero for
+// a surface against itself.
 
 #include "meshmorph/metamesh/surface_distance.h"
 
@@ -42,6 +43,55 @@ TEST(SurfaceDistance, AgreesWithSamplingTheTriangles) {
     EXPECT_LE(grid, sampled + 1e-12);        // the exact closest point is never farther than a sample
     EXPECT_GT(grid, sampled - 0.02) << i;    // and the samples come within the grid spacing of it
   }
+}
+
+// The distance to the closest of all faces, one face at a time: no grid search to get wrong.
+double face_by_face_distance(const Eigen::Vector3d& p, const TriangleMesh& mesh) {
+  double best = 1e300;
+  MatrixX3d corners(3, 3);
+  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) corners.row(k) = mesh.V.row(mesh.F(f, k));
+    best = std::min(best, distance_to_surface(p.transpose(), corners, one).max);
+  }
+  return best;
+}
+
+TEST(SurfaceDistance, GridSearchOnARealMeshAgreesWithEveryFace) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SurfaceDistanceField field(cow.V, cow.F);
+  const Eigen::RowVector3d lo = cow.V.colwise().minCoeff(), hi = cow.V.colwise().maxCoeff();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 60; ++i) {
+    // Near the surface (a vertex nudged) and anywhere in the box around it, also outside.
+    Eigen::Vector3d p = cow.V.row(static_cast<Eigen::Index>(u(rng) * (cow.V.rows() - 1))).transpose();
+    if (i % 2) {
+      for (int k = 0; k < 3; ++k) p[k] = lo[k] + (hi[k] - lo[k]) * (1.5 * u(rng) - 0.25);
+    } else {
+      p += 0.01 * (hi - lo).norm() * Eigen::Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5);
+    }
+    EXPECT_NEAR(field(p), face_by_face_distance(p, cow), 1e-12) << "point " << i;
+  }
+}
+
+TEST(SurfaceDistance, WithinAgreesWithTheDistance) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SurfaceDistanceField field(cow.V, cow.F);
+  const double diagonal = (cow.V.colwise().maxCoeff() - cow.V.colwise().minCoeff()).norm();
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  int yes = 0, no = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d p = cow.V.row(i * 7).transpose() + 0.03 * diagonal * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const double radius = 0.01 * diagonal * (u(rng) + 0.5);
+    const double d = field(p);
+    if (std::abs(d - radius) < 1e-12) continue;  // a tie either answer may take
+    EXPECT_EQ(field.within(p, radius), d <= radius) << "point " << i << ": distance " << d << ", radius " << radius;
+    (d <= radius ? yes : no)++;
+  }
+  EXPECT_GT(yes, 50);  // both answers were asked for
+  EXPECT_GT(no, 50);
 }
 
 TEST(SurfaceDistance, HausdorffOfASurfaceWithItselfIsZero) {

@@ -8,6 +8,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "detail/parallel_for.h"
 #include "meshmorph/error.h"
 
 namespace meshmorph {
@@ -77,6 +78,49 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
     : S_(S), F_(F), domain_(domain) {
   MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
   grid_ = std::make_unique<Grid>(Grid{FaceGrid(S_, F_, domain)});
+  // Neighbours across edges: the two directed copies of an edge meet when sorted by (min, max).
+  std::vector<std::pair<long long, int>> edges;  // (edge key, 3 * f + k)
+  edges.reserve(static_cast<std::size_t>(3 * F_.rows()));
+  for (Eigen::Index f = 0; f < F_.rows(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const long long a = F_(f, k), b = F_(f, (k + 1) % 3);
+      edges.emplace_back(std::min(a, b) * (1LL << 31) + std::max(a, b), static_cast<int>(3 * f + k));
+    }
+  std::sort(edges.begin(), edges.end());
+  across_.assign(edges.size(), -1);
+  for (std::size_t i = 0; i + 1 < edges.size(); ++i)
+    if (edges[i].first == edges[i + 1].first) {
+      across_[static_cast<std::size_t>(edges[i].second)] = edges[i + 1].second / 3;
+      across_[static_cast<std::size_t>(edges[i + 1].second)] = edges[i].second / 3;
+    }
+}
+
+// Visibility walk: from face `from`, across the edge that q lies beyond (the corner opposite it has
+// the most negative coordinate), until a face holds q. It gives up, leaving the answer to the grid,
+// at the rim, on the far side of the sphere (where ray coordinates mislead) or after many faces.
+bool PointLocator::walk(const Vec3& q, int from, SurfacePoint& found) const {
+  constexpr int kMaxSteps = 64;
+  constexpr double kOnEdge = -1e-12;  // a point on a shared edge is taken by either face
+  int f = from;
+  for (int step = 0; step < kMaxSteps && f >= 0; ++step) {
+    const Vec3 a = S_.row(F_(f, 0)), b = S_.row(F_(f, 1)), c = S_.row(F_(f, 2));
+    if (domain_ == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return false;
+    const Vec3 w = barycentric(a, b, c, q, domain_);
+    int k = 0;
+    const double least = w.minCoeff(&k);
+    if (least >= kOnEdge) {
+      found = {f, w.cwiseMax(0.0) / w.cwiseMax(0.0).sum()};
+      return true;
+    }
+    f = across_[static_cast<std::size_t>(3 * f + (k + 1) % 3)];  // the edge opposite corner k
+  }
+  return false;
+}
+
+SurfacePoint PointLocator::locate(const Vec3& q, int hint) const {
+  SurfacePoint found;
+  if (hint >= 0 && hint < F_.rows() && walk(q, hint, found)) return found;
+  return locate(q);
 }
 
 PointLocator::~PointLocator() = default;
@@ -127,7 +171,11 @@ std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F,
                                         WarpDomain domain) {
   const PointLocator locator(S, F, domain);
   std::vector<SurfacePoint> out(static_cast<std::size_t>(Q.rows()));
-  for (Eigen::Index i = 0; i < Q.rows(); ++i) out[static_cast<std::size_t>(i)] = locator.locate(Q.row(i).transpose());
+  // Each block walks from the face of the point before: points in a row are often neighbours.
+  detail::parallel_blocks(out.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+      out[i] = locator.locate(Q.row(static_cast<Eigen::Index>(i)).transpose(), i > begin ? out[i - 1].face : -1);
+  });
   return out;
 }
 

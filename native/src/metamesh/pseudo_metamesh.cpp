@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "detail/closest_point.h"
+#include "detail/parallel_for.h"
 #include "meshmorph/metamesh/surface_distance.h"
 #include "metamesh/refinement.h"
 #include "metamesh/rim_polygon.h"
@@ -114,63 +115,111 @@ class ErrorRefinement {
  public:
   ErrorRefinement(const VerticesRef& Vs, const FacesRef& Fs, const SourceSamples& samples,
                   const SourceLookup& on_source, double tolerance, int max_depth)
-      : Vs_(Vs), Fs_(Fs), samples_(samples), on_source_(on_source), distance_to_source_(Vs, Fs),
-        tolerance_(tolerance), max_depth_(max_depth) {}
+      : Vs_(Vs), Fs_(Fs), samples_(samples), on_source_(on_source), distance_to_source_(Vs, Fs), tolerance_(tolerance),
+        max_depth_(max_depth) {}
 
+  // Checks the faces from index `first` on, and their children, in rounds: the faces of a round are
+  // checked in parallel (a check reads the mesh and changes nothing), then split one by one; their
+  // children make the next round. A face's verdict depends on that face alone, so the rounds give the
+  // splits that one pass in order would.
   void check_faces_from(std::size_t first, MetameshRefinement& mesh, PseudoMetamesh& out) {
-    constexpr double kSliverBarycentric = 0.1, kFlatBarycentric = 1e-3;
-    for (std::size_t f = first; f < mesh.faces().size(); ++f) {
-      for (std::size_t v = source_position_.size(); v < mesh.param().size(); ++v)
-        source_position_.push_back(on_source_.position(mesh.param()[v], mesh.on_boundary(static_cast<int>(v))));
-      const auto& face = mesh.faces()[f];
-      if (!face.alive) continue;
-      const Vec3& a = source_position_[face.v[0]];
-      const Vec3& b = source_position_[face.v[1]];
-      const Vec3& c = source_position_[face.v[2]];
-      const bool can_split = face.halvings < 2 * max_depth_;
-
-      int far = -1;
-      double farthest = tolerance_;
-      for (const int p : face.points) {
-        const Vec3 q = samples_.P.row(p).transpose();
-        const double d = (detail::closest_on_triangle(q, a, b, c) - q).norm();
-        // A source sample outside the target's rim polygon (the disk's two rims are different
-        // polygons inscribed in the circle) is in no face; no split can reach it.
-        if (d > farthest && (mesh.domain() == WarpDomain::kSphere || mesh.barycentric_of(f, p).minCoeff() >= 0))
-          farthest = d, far = p;
-      }
-      if (far >= 0) {
-        // At the depth limit a sample is still inserted, unless it would make a flat face.
-        const double w = mesh.barycentric_of(f, far).minCoeff();
-        if (w >= kSliverBarycentric || (!can_split && w >= kFlatBarycentric)) {
-          mesh.insert_sample(f, far);
-          ++out.inserted_vertices;
-        } else if (can_split) {
-          bisect(f, mesh, out);
-        } else {
-          ++out.coarse_faces;
-        }
-      } else if (centroid_may_be_far(a, b, c) && distance_to_source_((a + b + c) / 3.0) > tolerance_) {
-        if (can_split)
-          bisect(f, mesh, out);
-        else
-          ++out.coarse_faces;
-      }
+    while (first < mesh.faces().size()) {
+      const std::size_t end = mesh.faces().size();
+      locate_new_vertices(mesh);
+      std::vector<Verdict> verdicts(end - first);
+      detail::parallel_for(verdicts.size(), [&](std::size_t i) { verdicts[i] = check(first + i, mesh); });
+      for (std::size_t i = 0; i < verdicts.size(); ++i) apply(first + i, verdicts[i], mesh, out);
+      first = end;
     }
   }
 
+  // Where each metamesh vertex lies on the source (VI.1), for those made since the last call.
+  void locate_new_vertices(const MetameshRefinement& mesh) {
+    const std::size_t known = on_source_point_.size(), n = mesh.param().size();
+    on_source_point_.resize(n);
+    position_.resize(n);
+    // Vertices made one after the other are mostly close: each block walks from the one before.
+    detail::parallel_blocks(n - known, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t v = known + begin; v < known + end; ++v) {
+        const int hint = v > known + begin ? on_source_point_[v - 1].face : -1;
+        on_source_point_[v] = on_source_.locate(mesh.param()[v], mesh.on_boundary(static_cast<int>(v)), hint);
+        position_[v] = on_source_.position(on_source_point_[v]);
+      }
+    });
+  }
+  std::vector<SurfacePoint> take_source_points() { return std::move(on_source_point_); }
+
  private:
-  // The corners lie on the source surface, so the centroid is no farther from it than from the
-  // nearest corner: small faces need no search.
-  bool centroid_may_be_far(const Vec3& a, const Vec3& b, const Vec3& c) const {
+  struct Verdict {
+    enum Kind { kKeep, kInsert, kBisect, kCoarse } kind = kKeep;
+    int sample = -1;  // for kInsert
+  };
+
+  Verdict check(std::size_t f, const MetameshRefinement& mesh) const {
+    constexpr double kSliverBarycentric = 0.1, kFlatBarycentric = 1e-3;
+    const auto& face = mesh.faces()[f];
+    if (!face.alive) return {};
+    const Vec3& a = position_[face.v[0]];
+    const Vec3& b = position_[face.v[1]];
+    const Vec3& c = position_[face.v[2]];
+    const bool can_split = face.halvings < 2 * max_depth_;
+
+    int far = -1;
+    double farthest = tolerance_;
+    for (const int p : face.points) {
+      const Vec3 q = samples_.P.row(p).transpose();
+      const double d = (detail::closest_on_triangle(q, a, b, c) - q).norm();
+      // A source sample outside the target's rim polygon (the disk's two rims are different
+      // polygons inscribed in the circle) is in no face; no split can reach it.
+      if (d > farthest && (mesh.domain() == WarpDomain::kSphere || mesh.barycentric_of(f, p).minCoeff() >= 0))
+        farthest = d, far = p;
+    }
+    if (far >= 0) {
+      // At the depth limit a sample is still inserted, unless it would make a flat face.
+      const double w = mesh.barycentric_of(f, far).minCoeff();
+      if (w >= kSliverBarycentric || (!can_split && w >= kFlatBarycentric)) return {Verdict::kInsert, far};
+      return {can_split ? Verdict::kBisect : Verdict::kCoarse};
+    }
+    if (centroid_is_far(face, a, b, c)) return {can_split ? Verdict::kBisect : Verdict::kCoarse};
+    return {};
+  }
+
+  // Whether the centroid of the face at t = 0 is farther than the tolerance from the source surface.
+  // The corners lie on the source, so the centroid is no farther from it than from the nearest
+  // corner, nor than from the source faces the corners lie in: most faces need no search.
+  bool centroid_is_far(const MetameshRefinement::Face& face, const Vec3& a, const Vec3& b, const Vec3& c) const {
     const Vec3 centre = (a + b + c) / 3.0;
-    return std::min({(centre - a).squaredNorm(), (centre - b).squaredNorm(), (centre - c).squaredNorm()}) >
-           tolerance_ * tolerance_;
+    const double squared = tolerance_ * tolerance_;
+    if (std::min({(centre - a).squaredNorm(), (centre - b).squaredNorm(), (centre - c).squaredNorm()}) <= squared)
+      return false;
+    for (const int v : face.v) {
+      const int f = on_source_point_[static_cast<std::size_t>(v)].face;
+      const Vec3 near = detail::closest_on_triangle(centre, Vs_.row(Fs_(f, 0)), Vs_.row(Fs_(f, 1)), Vs_.row(Fs_(f, 2)));
+      if ((near - centre).squaredNorm() <= squared) return false;
+    }
+    return !distance_to_source_.within(centre, tolerance_);
+  }
+
+  void apply(std::size_t f, const Verdict& verdict, MetameshRefinement& mesh, PseudoMetamesh& out) const {
+    switch (verdict.kind) {
+      case Verdict::kInsert:
+        mesh.insert_sample(f, verdict.sample);
+        ++out.inserted_vertices;
+        break;
+      case Verdict::kBisect:
+        bisect(f, mesh, out);
+        break;
+      case Verdict::kCoarse:
+        ++out.coarse_faces;
+        break;
+      case Verdict::kKeep:
+        break;
+    }
   }
 
   // Halves the face's longest edge on the domain (Rivara's rule, under which faces shrink; halving
   // the edge longest at t = 0 instead can leave one edge unsplit forever where the map stretches).
-  void bisect(std::size_t f, MetameshRefinement& mesh, PseudoMetamesh& out) {
+  static void bisect(std::size_t f, MetameshRefinement& mesh, PseudoMetamesh& out) {
     const auto& v = mesh.faces()[f].v;
     const auto& P = mesh.param();
     const std::array<double, 3> length{(P[v[1]] - P[v[0]]).squaredNorm(), (P[v[2]] - P[v[1]]).squaredNorm(),
@@ -187,7 +236,8 @@ class ErrorRefinement {
   const SurfaceDistanceField distance_to_source_;
   double tolerance_;
   int max_depth_;
-  std::vector<Vec3> source_position_;  // of each metamesh vertex at t = 0, filled as vertices appear
+  std::vector<SurfacePoint> on_source_point_;  // of each metamesh vertex, filled as vertices appear
+  std::vector<Vec3> position_;                 // the same at t = 0, in 3D
 };
 
 }  // namespace
@@ -200,12 +250,10 @@ constexpr int kErrorDepthAllowance = 2;
 PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss,
                                      const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& St,
                                      WarpDomain domain, const MetameshOptions& options) {
-  const bool refine_by_error = options.max_error_percent > 0;
-  const SourceLookup on_source(Vs, Fs, Ss, St, Ft, domain);
+  const bool refine_by_error = options.max_error_percent > 0;  const SourceLookup on_source(Vs, Fs, Ss, St, Ft, domain);
   // Without error-driven refinement only the source's vertices are held (the thesis's construction).
   const SourceSamples samples = source_samples(Vs, Fs, Ss, domain, on_source, refine_by_error);
-  MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);
-  PseudoMetamesh out;
+  MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);  PseudoMetamesh out;
   if (domain == WarpDomain::kDisk) insert_source_rim(mesh, St, Ft, Ss, Fs, on_source);
 
   // Each sample into the target face that holds it.
@@ -216,7 +264,6 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
   for (std::size_t p = 0; p < located.size(); ++p)
     mesh.faces()[live[static_cast<std::size_t>(located[p].face)]].points.push_back(static_cast<int>(p));
   split_until_one_vertex_each(mesh, samples.vertices, options.max_depth, out);
-
   if (domain == WarpDomain::kDisk) split_rim_ears(mesh, out);
   if (refine_by_error) {
     const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();
@@ -230,8 +277,17 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
       mesh.close_t_junctions();
       if (mesh.faces().size() == checked) break;
     }
+    refinement.locate_new_vertices(mesh);
+    out.on_source = refinement.take_source_points();
   } else {
     mesh.close_t_junctions();
+    // Every metamesh vertex onto the source through the source's map (VI.1).
+    out.on_source.resize(mesh.param().size());
+    detail::parallel_blocks(out.on_source.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        out.on_source[i] = on_source.locate(mesh.param()[i], mesh.on_boundary(static_cast<int>(i)),
+                                            i > begin ? out.on_source[i - 1].face : -1);
+    });
   }
 
   out.F = mesh.live_faces();
@@ -240,10 +296,6 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
   out.red_splits = mesh.red_splits();
   out.green_splits = mesh.green_splits();
   out.blue_splits = mesh.blue_splits();
-  // Every metamesh vertex onto the source through the source's map (VI.1).
-  out.on_source.resize(mesh.param().size());
-  for (std::size_t i = 0; i < mesh.param().size(); ++i)
-    out.on_source[i] = on_source.locate(mesh.param()[i], mesh.on_boundary(static_cast<int>(i)));
   out.source = interpolate_positions(Vs, Fs, out.on_source);
   return out;
 }

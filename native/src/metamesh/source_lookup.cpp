@@ -53,7 +53,7 @@ Eigen::Vector3d SourceLookup::to_target_domain(const Eigen::Vector3d& p) const {
   return p * (r / length);
 }
 
-SurfacePoint SourceLookup::locate(const Eigen::Vector3d& q, bool on_rim) const {
+SurfacePoint SourceLookup::locate(const Eigen::Vector3d& q, bool on_rim, int hint) const {
   if (domain_ == WarpDomain::kDisk && on_rim && !source_rim_.empty()) {
     const RimPolygon::Crossing c = source_rim_.crossing(angle_on_disk(q));
     const auto face = rim_face_.find(edge_key(c.from, c.to));
@@ -67,11 +67,10 @@ SurfacePoint SourceLookup::locate(const Eigen::Vector3d& q, bool on_rim) const {
       return out;
     }
   }
-  return in_map_.locate(to_source_domain(q));
+  return in_map_.locate(to_source_domain(q), hint);
 }
 
-Eigen::Vector3d SourceLookup::position(const Eigen::Vector3d& q, bool on_rim) const {
-  const SurfacePoint p = locate(q, on_rim);
+Eigen::Vector3d SourceLookup::position(const SurfacePoint& p) const {
   return p.bary[0] * Vs_.row(Fs_(p.face, 0)).transpose() + p.bary[1] * Vs_.row(Fs_(p.face, 1)).transpose() +
          p.bary[2] * Vs_.row(Fs_(p.face, 2)).transpose();
 }

@@ -32,8 +32,10 @@ class SourceLookup {
 
   // @param[in] q       a point of the target's domain (where the metamesh lives)
   // @param[in] on_rim  whether q is on the rim of the disk: it then goes to the source's rim exactly
-  SurfacePoint locate(const Eigen::Vector3d& q, bool on_rim) const;
-  Eigen::Vector3d position(const Eigen::Vector3d& q, bool on_rim) const;
+  // @param[in] hint    a source face near q's place (where a point nearby was found), or -1
+  SurfacePoint locate(const Eigen::Vector3d& q, bool on_rim, int hint = -1) const;
+  // The 3D position on the source of a point that locate found.
+  Eigen::Vector3d position(const SurfacePoint& p) const;
 
  private:
   double radial_scale(double angle, double r) const;

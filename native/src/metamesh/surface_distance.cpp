@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "detail/closest_point.h"
+#include "detail/parallel_for.h"
 
 namespace meshmorph {
 namespace {
@@ -40,32 +41,54 @@ class TriangleGrid {
     }
   }
 
-  // Rings of cells around p until no closer face can remain outside them.
+  // Rings of cells around p until one holds a face; a closer face then overlaps the box of that
+  // distance around p, whose cells the rings have not all covered.
   double distance(const Vec3& p) const {
     const auto c = cell_of(p);
     double best = std::numeric_limits<double>::infinity();
+    auto visit = [&](int x, int y, int z) {
+      const auto it = cells_.find(key(x, y, z));
+      if (it == cells_.end()) return;
+      for (const int f : it->second) {
+        const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+        best = std::min(best, (q - p).squaredNorm());
+      }
+    };
     const int largest = std::max({size_[0], size_[1], size_[2]});
     for (int r = 0; r <= largest; ++r) {
+      auto ring = [&](int x, int y, int z) {
+        return std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])});
+      };
       for (int x = c[0] - r; x <= c[0] + r; ++x)
         for (int y = c[1] - r; y <= c[1] + r; ++y)
-          for (int z = c[2] - r; z <= c[2] + r; ++z) {
-            if (std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}) != r) continue;
-            const auto it = cells_.find(key(x, y, z));
-            if (it == cells_.end()) continue;
-            for (const int f : it->second) {
-              const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
-              best = std::min(best, (q - p).norm());
-            }
-          }
-      // Faces outside the block of rings 0..r are farther than the block's walls are from p.
-      double walls = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k) {
-        walls = std::min(walls, p[k] - (lo_[k] + (c[k] - r) * cell_));
-        walls = std::min(walls, lo_[k] + (c[k] + r + 1) * cell_ - p[k]);
-      }
-      if (best <= walls) break;
+          for (int z = c[2] - r; z <= c[2] + r; ++z)
+            if (ring(x, y, z) == r) visit(x, y, z);
+      if (best == std::numeric_limits<double>::infinity()) continue;
+      const double radius = std::sqrt(best);
+      const auto a = cell_of(Vec3(p.array() - radius)), b = cell_of(Vec3(p.array() + radius));
+      for (int x = a[0]; x <= b[0]; ++x)
+        for (int y = a[1]; y <= b[1]; ++y)
+          for (int z = a[2]; z <= b[2]; ++z)
+            if (ring(x, y, z) > r) visit(x, y, z);
+      break;
     }
-    return best;
+    return std::sqrt(best);
+  }
+
+  bool within(const Vec3& p, double radius) const {
+    const auto a = cell_of(Vec3(p.array() - radius)), b = cell_of(Vec3(p.array() + radius));
+    const double squared = radius * radius;
+    for (int x = a[0]; x <= b[0]; ++x)
+      for (int y = a[1]; y <= b[1]; ++y)
+        for (int z = a[2]; z <= b[2]; ++z) {
+          const auto it = cells_.find(key(x, y, z));
+          if (it == cells_.end()) continue;
+          for (const int f : it->second)
+            if ((detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2))) - p)
+                    .squaredNorm() <= squared)
+              return true;
+        }
+    return false;
   }
 
  private:
@@ -110,12 +133,17 @@ double SurfaceDistanceField::operator()(const Vec3& p) const {
   return F_.rows() > 0 ? grid_->faces.distance(p) : std::numeric_limits<double>::infinity();
 }
 
+bool SurfaceDistanceField::within(const Vec3& p, double radius) const {
+  return F_.rows() > 0 && grid_->faces.within(p, radius);
+}
+
 SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F) {
   SurfaceDistance d;
   if (P.rows() == 0 || F.rows() == 0) return d;
   const SurfaceDistanceField distance(V, F);
-  for (Eigen::Index i = 0; i < P.rows(); ++i) {
-    const double e = distance(P.row(i).transpose());
+  std::vector<double> each(static_cast<std::size_t>(P.rows()));
+  detail::parallel_for(each.size(), [&](std::size_t i) { each[i] = distance(P.row(static_cast<Eigen::Index>(i)).transpose()); });
+  for (const double e : each) {
     d.max = std::max(d.max, e);
     d.mean += e;
   }

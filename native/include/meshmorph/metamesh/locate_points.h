@@ -31,12 +31,18 @@ class PointLocator {
   // The face holding q and q's barycentric coordinates in it; a point in no face (outside the disk,
   // or lost to rounding on an edge) gets the face whose coordinates are least negative, clamped onto it.
   SurfacePoint locate(const Eigen::Vector3d& q) const;
+  // The same, starting with a walk across the faces from face `hint` (where a point near q was
+  // found): a few faces instead of a cell's list where q is near the hint, the grid otherwise.
+  SurfacePoint locate(const Eigen::Vector3d& q, int hint) const;
 
  private:
+  bool walk(const Eigen::Vector3d& q, int from, SurfacePoint& found) const;
+
   struct Grid;
   MatrixX3d S_;
   MatrixX3i F_;
   WarpDomain domain_;
+  std::vector<int> across_;  // 3 * f + k: the face across edge k (corner k to k + 1) of face f, or -1
   std::unique_ptr<Grid> grid_;
 };
 

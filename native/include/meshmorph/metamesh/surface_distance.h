@@ -25,6 +25,9 @@ class SurfaceDistanceField {
 
   // The distance from p to the closest point of any face.
   double operator()(const Eigen::Vector3d& p) const;
+  // Whether some face comes within `radius` of p: searches only the cells that close, and stops at
+  // the first such face, so it is much cheaper than the distance where the answer is yes.
+  bool within(const Eigen::Vector3d& p, double radius) const;
 
  private:
   struct Grid;
