@@ -100,9 +100,12 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                    {"blue_splits", mm.blue_splits}};
   report_progress(0.95, "measure");
   t = Clock::now();
-  // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal.
-  r["approximation"] = {{"source_hausdorff_percent", hausdorff_percent(mm.source, mm.F, Vs, Fs)},
-                        {"target_hausdorff_percent", hausdorff_percent(mm.target, mm.F, Vt, Ft)}};
+  // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal. The
+  // two are independent; the source's is measured on a second thread (its future waits for it, also
+  // when the target's throws), so that their grids are built at the same time.
+  auto source_error = std::async(std::launch::async, [&] { return hausdorff_percent(mm.source, mm.F, Vs, Fs); });
+  const double target_error = hausdorff_percent(mm.target, mm.F, Vt, Ft);
+  r["approximation"] = {{"source_hausdorff_percent", source_error.get()}, {"target_hausdorff_percent", target_error}};
   r["seconds"]["measure"] = since(t);
   result.F = std::move(mm.F);
   result.source = std::move(mm.source);

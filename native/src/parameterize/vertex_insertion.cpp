@@ -20,17 +20,18 @@ Vec3 position(const OmMesh& mesh, int v) {
   return Vec3(p[0], p[1], p[2]);
 }
 
-// The faces around the new vertex as (a, b), so that each face reads (new, a, b) counter-clockwise.
-std::vector<std::array<int, 2>> ring_faces(const OmMesh& mesh, int v0) {
-  std::vector<std::array<int, 2>> out;
-  for (const auto f : mesh.vf_range(OpenMesh::VertexHandle(v0))) {
-    std::array<int, 3> corners{};
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) corners[k++] = v.idx();
-    const int at = corners[0] == v0 ? 0 : (corners[1] == v0 ? 1 : 2);
-    out.push_back({corners[(at + 1) % 3], corners[(at + 2) % 3]});
+using Ring = std::vector<std::array<int, 2>>;
+
+// The faces around vertex v0 as (a, b), so that each face reads (v0, a, b) counter-clockwise: the
+// outgoing halfedges' tips and the tips of the halfedges after them. Into `out`, whose memory is
+// reused (this runs a dozen times per vertex split).
+void ring_faces(const OmMesh& mesh, int v0, Ring& out) {
+  out.clear();
+  for (const auto h : mesh.voh_range(OpenMesh::VertexHandle(v0))) {
+    if (mesh.is_boundary(h)) continue;
+    const auto next = mesh.next_halfedge_handle(h);
+    out.push_back({mesh.to_vertex_handle(h).idx(), mesh.to_vertex_handle(next).idx()});
   }
-  return out;
 }
 
 // The sine of the triangle's smallest angle: the angle opposite the shortest edge, between the two
@@ -117,8 +118,8 @@ bool place_on_bisector(const Vec3& kept, int kept_index, const std::vector<std::
 // Moves a vertex toward the normalized mean of its neighbours, as far as its faces stay positive and
 // its smallest angle does not get worse. Repeated around each split, this keeps re-inserted vertices
 // from crowding the kept vertex, which would leave later splits no room.
-void relax_vertex(OmMesh& mesh, int u, std::vector<Vec3>& scratch) {
-  const auto ring = ring_faces(mesh, u);
+void relax_vertex(OmMesh& mesh, int u, Ring& ring, std::vector<Vec3>& scratch) {
+  ring_faces(mesh, u, ring);
   scratch.clear();
   Vec3 mean = Vec3::Zero();
   for (const auto& [a, b] : ring) {
@@ -146,12 +147,13 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
   count = std::min(count, collapses.size());
   constexpr int kLevels = 8;  // three rounds of 1-to-4 subdivision: 8 steps along each edge
   std::vector<Vec3> ring_points;
+  Ring ring, scratch_ring;
   for (std::size_t step = 0; step < count; ++step) {
     const EdgeCollapse& c = collapses[collapses.size() - 1 - step];
     auto handle = [](int v) { return v >= 0 ? OpenMesh::VertexHandle(v) : OpenMesh::VertexHandle(); };
     mesh.vertex_split(handle(c.removed), handle(c.kept), handle(c.left), handle(c.right));
 
-    const auto ring = ring_faces(mesh, c.removed);
+    ring_faces(mesh, c.removed, ring);
     ring_points.clear();
     for (const auto& [a, b] : ring) {
       ring_points.push_back(position(mesh, a));
@@ -191,19 +193,20 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
     mesh.set_point(OpenMesh::VertexHandle(c.removed), OmMesh::Point(best.x(), best.y(), best.z()));
     for (int pass = 0; pass < 2; ++pass)
       for (const int u : {c.removed, c.kept, c.left, c.right})
-        if (u >= 0) relax_vertex(mesh, u, ring_points);
+        if (u >= 0) relax_vertex(mesh, u, scratch_ring, ring_points);
   }
   return stats;
 }
 
 void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps) {
   std::vector<Vec3> ring_points;
+  Ring ring;
   auto p = [&](int i) -> Vec3 { return V.row(i).transpose(); };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (const auto vh : mesh.vertices()) {
       if (mesh.is_isolated(vh)) continue;
       const int u = vh.idx();
-      const auto ring = ring_faces(mesh, u);
+      ring_faces(mesh, u, ring);
       ring_points.clear();
       Vec3 target = Vec3::Zero();
       for (const auto& [a, b] : ring) {
