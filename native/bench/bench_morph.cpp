@@ -183,6 +183,22 @@ ChosenPairs extremal_pairs(const TriangleMesh& source, const TriangleMesh& targe
   return out;
 }
 
+// A case's pairs in the pairs JSON format, so that it reruns with `meshmorph morph --pairs`.
+void write_pairs(const std::filesystem::path& path, const std::vector<FeaturePair>& pairs) {
+  json file = {{"pairs", json::array()}};
+  for (const FeaturePair& p : pairs) file["pairs"].push_back({{"source", p.source}, {"target", p.target}, {"name", p.name}});
+  std::ofstream(path) << file.dump(2) << "\n";
+}
+
+// The folder MESHMORPH_BENCH_WORKDIR names (made if missing), where the bench keeps what a rerun of a
+// case needs: the large case's meshes and every case's pairs; none when it is unset.
+std::optional<std::filesystem::path> kept_workdir() {
+  const char* keep = std::getenv("MESHMORPH_BENCH_WORKDIR");
+  if (!keep || !*keep) return std::nullopt;
+  std::filesystem::create_directories(keep);
+  return std::filesystem::path(keep);
+}
+
 // The pairs of a table case. Extremal pairs are chosen
 // in a child (two maps and up to six warps, not timed), so that their memory stays out of this process.
 ChosenPairs case_pairs(const Options& options, const Case& c) {
@@ -201,6 +217,7 @@ ChosenPairs case_pairs(const Options& options, const Case& c) {
     throw meshmorph::Error("choosing pairs for " + c.label + ": " + child.value["error"].get<std::string>());
   out.pairs = pairs_from_json(child.value["pairs"]);
   out.dropped = child.value["dropped"].get<std::vector<std::string>>();
+  if (const auto folder = kept_workdir()) write_pairs(*folder / (c.source.name + "_" + c.target.name + ".json"), out.pairs);
   return out;
 }
 
@@ -665,11 +682,7 @@ Inputs prepare_large(const Options& options, const Case& c, const std::filesyste
       for (const FeaturePair& p : chosen.pairs) pairs.push_back({p.source, p.target, p.name});
       out["pairs"] = pairs;
       out["dropped"] = chosen.dropped;
-      // Beside the meshes in the pairs JSON format, so that the case reruns with `meshmorph morph`.
-      json file = json::object();
-      file["pairs"] = json::array();
-      for (const FeaturePair& p : chosen.pairs) file["pairs"].push_back({{"source", p.source}, {"target", p.target}, {"name", p.name}});
-      std::ofstream(folder / "pairs.json") << file.dump(2) << "\n";
+      write_pairs(folder / "pairs.json", chosen.pairs);
     });
     return out;
   });
@@ -734,11 +747,9 @@ int main(int argc, char** argv) {
     for (const auto& [c, f] : measured)
       if (c.limit_seconds > 0) print_speed(c, f, 0);
     if (!options.quick) {
-      const char* keep = std::getenv("MESHMORPH_BENCH_WORKDIR");
       std::filesystem::path folder;
-      if (keep && *keep) {
-        folder = keep;
-        std::filesystem::create_directories(folder);
+      if (const auto kept = kept_workdir()) {
+        folder = *kept;
       } else {
         char pattern[] = "/tmp/meshmorph_bench_morph.XXXXXX";
         if (!mkdtemp(pattern)) throw meshmorph::Error(std::string("mkdtemp: ") + std::strerror(errno));
