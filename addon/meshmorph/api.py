@@ -181,7 +181,7 @@ def align_features(source_map, source_faces, target_map, target_faces, pairs, do
 
 
 def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, target_faces, target_map,
-                    domain: str = "sphere", max_depth: int = 10, max_error_percent: float = 0.45) -> dict:
+                    domain: str = "sphere", max_depth: int = 8, max_error_percent: float = 0.45) -> dict:
     """The pseudo-metamesh of two aligned maps (thesis §VI.3): {'faces', 'param', 'source' (t = 0),
     'target' (t = 1), 'max_depth', 'crowded_faces', 'error_splits', 'coarse_faces', 'red_splits',
     'green_splits'}. Faces farther than max_error_percent (of the source's diagonal) from the source

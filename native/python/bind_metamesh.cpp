@@ -41,7 +41,7 @@ void bind_metamesh(py::module_& m) {
         return out;
       },
       py::arg("Vs"), py::arg("Fs"), py::arg("Ss"), py::arg("Vt"), py::arg("Ft"), py::arg("St"),
-      py::arg("domain") = "sphere", py::arg("max_depth") = 10,
+      py::arg("domain") = "sphere", py::arg("max_depth") = MetameshOptions{}.max_depth,
       py::arg("max_error_percent") = MetameshOptions{}.max_error_percent,
       "The pseudo-metamesh of two aligned maps: faces, domain positions, source and target positions.");
 }

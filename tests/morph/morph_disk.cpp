@@ -111,6 +111,9 @@ void expect_disk_morph(const TriangleMesh& source, const TriangleMesh& target, c
   expect_valid_disk(m.source, m.F, "t = 0");
   expect_valid_disk(m.target, m.F, "t = 1");
 
+  // t = 0 approximates the source within half a percent of its diagonal (the bound).
+  EXPECT_LT(m.report["approximation"]["source_hausdorff_percent"].get<double>(), 0.5);
+
   // t = 1 reproduces the target: its vertices and points on its edges, so the distance is round-off.
   EXPECT_LT(hausdorff_percent(m.target, m.F, target.V, target.F), 1e-6);
   EXPECT_LT(m.report["approximation"]["target_hausdorff_percent"].get<double>(), 1e-6);
@@ -156,6 +159,15 @@ TEST(MorphDisk, RealDisksWithVeryDifferentRims) {
   const TriangleMesh devil = test::load_real_mesh("mannequin-devil");
   expect_disk_morph(nefertiti, lion, pairs_by_map_position(nefertiti, lion));
   expect_disk_morph(lion, devil, pairs_by_map_position(lion, devil));
+}
+
+// The bench's automatic pairs for lion-head -> mannequin-devil. The source's map is so much denser than
+// the target's in places that closing T-junctions on short edges left slivers along one long edge,
+// whose far centroid no split reached (H0 0.654 %) until the closure split longest edges too.
+TEST(MorphDisk, LionHeadToMannequinDevilWithTheBenchsPairs) {
+  const TriangleMesh lion = test::load_real_mesh("lion-head");
+  const TriangleMesh devil = test::load_real_mesh("mannequin-devil");
+  expect_disk_morph(lion, devil, {{2134, 12457, "-x"}, {7276, 6190, "+z"}});
 }
 
 // A rim feature paired with an inner one would pull the rim off the circle: refused, naming the pair.

@@ -269,12 +269,14 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
     const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();
     ErrorRefinement refinement(Vs, Fs, samples, on_source, options.max_error_percent / 100.0 * diagonal,
                                options.max_depth + kErrorDepthAllowance);
-    // Closing T-junctions makes new faces, which are checked in turn, until closing adds none.
+    // The thesis's closure first; then closing the error splits' T-junctions makes new faces, which
+    // are checked in turn, until closing adds none.
+    mesh.close_t_junctions();
     std::size_t checked = 0;
     for (;;) {
       refinement.check_faces_from(checked, mesh, out);
       checked = mesh.faces().size();
-      mesh.close_t_junctions();
+      mesh.close_t_junctions(true);
       if (mesh.faces().size() == checked) break;
     }
     refinement.locate_new_vertices(mesh);

@@ -170,17 +170,32 @@ void MetameshRefinement::blue_split(std::size_t f, int unsplit_edge) {
   ++blue_;
 }
 
-void MetameshRefinement::close_t_junctions() {
+void MetameshRefinement::close_t_junctions(bool longest_edge) {
   // Children are visited too: a half edge can be split again where a neighbour was refined deeper.
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     if (!faces_[f].alive) continue;
     const auto v = faces_[f].v;
+    auto count_split = [&](int& split, int& split_edge, int& unsplit_edge) {
+      split = 0;
+      for (int k = 0; k < 3; ++k) {
+        if (has_midpoint(v[k], v[(k + 1) % 3]))
+          ++split, split_edge = k;
+        else
+          unsplit_edge = k;
+      }
+    };
     int split = 0, split_edge = -1, unsplit_edge = -1;
-    for (int k = 0; k < 3; ++k) {
-      if (has_midpoint(v[k], v[(k + 1) % 3]))
-        ++split, split_edge = k;
-      else
-        unsplit_edge = k;
+    count_split(split, split_edge, unsplit_edge);
+    if (longest_edge && split > 0 && split < 3) {
+      int longest = 0;
+      for (int k = 1; k < 3; ++k)
+        if ((param_[v[(k + 1) % 3]] - param_[v[k]]).squaredNorm() >
+            (param_[v[(longest + 1) % 3]] - param_[v[longest]]).squaredNorm())
+          longest = k;
+      if (!has_midpoint(v[longest], v[(longest + 1) % 3])) {
+        midpoint(v[longest], v[(longest + 1) % 3]);
+        count_split(split, split_edge, unsplit_edge);
+      }
     }
     if (split == 3)
       red_split(f);

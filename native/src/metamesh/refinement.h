@@ -68,10 +68,13 @@ class MetameshRefinement {
   // 1-to-3 at sample p, which face f holds: a new vertex at p's place on the domain. Returns its index.
   int insert_sample(std::size_t f, int p);
 
-  // Closes the T-junctions that splits left, making no new vertex: a face with three
-  // split edges is split 1-to-4, one with two into three ("blue": the corner between them cut off, the
-  // rest halved along the shorter diagonal), one with one is halved ("green").
-  void close_t_junctions();
+  // Closes the T-junctions that splits left: a face with three split edges is split 1-to-4, one
+  // with two into three ("blue": the corner between them cut off, the rest halved along the shorter
+  // diagonal), one with one is halved ("green"). The thesis's closure makes no new vertex. With
+  // `longest_edge` a face split on an edge other than its longest has its longest edge split too
+  // (Rivara's rule), which the neighbour across it closes in turn (by calling this again): repeated
+  // greens on short edges otherwise leave slivers along a long edge that no split ever reaches.
+  void close_t_junctions(bool longest_edge = false);
 
   // Live faces as an #F by 3 array.
   MatrixX3i live_faces() const;

@@ -28,7 +28,12 @@ struct PseudoMetamesh {
 };
 
 struct MetameshOptions {
-  int max_depth = 10;  // splits of one target face; coincident source vertices would split forever
+  // 1-to-4 splits of one target face by the thesis's rule (coincident source vertices would split
+  // forever). Where the source's map is much denser, deeper splits only add vertices: the
+  // error-driven refinement below goes two levels further where the error needs it. 8 keeps the
+  // count at most N_s + N_t on man -> armadillo (42,782 of 43,497; 10 made 43,989) with the same
+  // error bound on the bench's pairs.
+  int max_depth = 8;
   // Error-driven refinement: faces farther than this from the source surface at t = 0 (at the source
   // vertex they hold and at their centroid), in % of the source's bounding-box diagonal, are split
   // further. 0 turns it off and leaves the thesis's construction.
