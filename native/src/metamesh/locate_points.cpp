@@ -8,6 +8,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "meshmorph/error.h"
 
@@ -83,8 +84,7 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
   edges.reserve(static_cast<std::size_t>(3 * F_.rows()));
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const long long a = F_(f, k), b = F_(f, (k + 1) % 3);
-      edges.emplace_back(std::min(a, b) * (1LL << 31) + std::max(a, b), static_cast<int>(3 * f + k));
+      edges.emplace_back(detail::edge_key(F_(f, k), F_(f, (k + 1) % 3)), static_cast<int>(3 * f + k));
     }
   std::sort(edges.begin(), edges.end());
   across_.assign(edges.size(), -1);

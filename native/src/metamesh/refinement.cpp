@@ -19,13 +19,13 @@ MetameshRefinement::MetameshRefinement(const VerticesRef& St, const VerticesRef&
   // The rim: edges that one face uses.
   std::unordered_map<long long, int> uses;
   for (Eigen::Index f = 0; f < Ft.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[key(Ft(f, k), Ft(f, (k + 1) % 3))];
+    for (int k = 0; k < 3; ++k) ++uses[edge_key(Ft(f, k), Ft(f, (k + 1) % 3))];
   on_boundary_.assign(param_.size(), 0);
   for (Eigen::Index f = 0; f < Ft.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = Ft(f, k), b = Ft(f, (k + 1) % 3);
-      if (uses[key(a, b)] != 1) continue;
-      boundary_edges_.insert(key(a, b));
+      if (uses[edge_key(a, b)] != 1) continue;
+      boundary_edges_.insert(edge_key(a, b));
       on_boundary_[a] = on_boundary_[b] = 1;
     }
 }
@@ -68,9 +68,9 @@ std::vector<int> MetameshRefinement::insert_on_rim(const std::vector<RimPoint>& 
   std::unordered_map<long long, std::size_t> face_of;
   for (std::size_t f = 0; f < faces_.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      if (boundary_edges_.count(key(faces_[f].v[k], faces_[f].v[(k + 1) % 3]))) face_of[key(faces_[f].v[k], faces_[f].v[(k + 1) % 3])] = f;
+      if (boundary_edges_.count(edge_key(faces_[f].v[k], faces_[f].v[(k + 1) % 3]))) face_of[edge_key(faces_[f].v[k], faces_[f].v[(k + 1) % 3])] = f;
   std::unordered_map<long long, std::vector<std::size_t>> on_edge;  // indices into points
-  for (std::size_t i = 0; i < points.size(); ++i) on_edge[key(points[i].from, points[i].to)].push_back(i);
+  for (std::size_t i = 0; i < points.size(); ++i) on_edge[edge_key(points[i].from, points[i].to)].push_back(i);
 
   std::vector<int> made(points.size(), -1);
   for (auto& [edge, indices] : on_edge) {
@@ -80,14 +80,14 @@ std::vector<int> MetameshRefinement::insert_on_rim(const std::vector<RimPoint>& 
     // An ear has two rim edges; once one is fanned, the other is in the fan's last face.
     auto has_edge = [&](const Face& face) {
       for (int k = 0; k < 3; ++k)
-        if (key(face.v[k], face.v[(k + 1) % 3]) == edge) return true;
+        if (edge_key(face.v[k], face.v[(k + 1) % 3]) == edge) return true;
       return false;
     };
     for (std::size_t g = faces_.size(); !faces_[f].alive && g-- > 0;)
       if (faces_[g].alive && has_edge(faces_[g])) f = g;
     const auto v = faces_[f].v;
     int k = 0;
-    while (key(v[k], v[(k + 1) % 3]) != edge) ++k;
+    while (edge_key(v[k], v[(k + 1) % 3]) != edge) ++k;
     const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
     // Fractions from a towards b, in order along the edge.
     std::vector<std::pair<double, std::size_t>> along;
@@ -107,7 +107,7 @@ std::vector<int> MetameshRefinement::insert_on_rim(const std::vector<RimPoint>& 
     boundary_edges_.erase(edge);
     std::vector<std::array<int, 3>> fan;
     for (std::size_t j = 0; j + 1 < chain.size(); ++j) {
-      boundary_edges_.insert(key(chain[j], chain[j + 1]));
+      boundary_edges_.insert(edge_key(chain[j], chain[j + 1]));
       fan.push_back({chain[j], chain[j + 1], c});
     }
     if (fan.size() > 1) replace(f, fan, faces_[f].halvings);
@@ -141,11 +141,7 @@ int MetameshRefinement::insert_sample(std::size_t f, int p) {
 }
 
 void MetameshRefinement::green_split(std::size_t f, int edge) {
-  const auto v = faces_[f].v;
-  const int a = v[edge], b = v[(edge + 1) % 3], c = v[(edge + 2) % 3];
-  const int m = midpoint(a, b);
-  const std::array<std::array<int, 3>, 2> children{{{a, m, c}, {m, b, c}}};
-  replace(f, children, faces_[f].halvings + 1);
+  bisect(f, edge);  // the same halving, counted as a closure
   ++green_;
 }
 
@@ -155,7 +151,6 @@ void MetameshRefinement::bisect(std::size_t f, int edge) {
   const int m = midpoint(a, b);
   const std::array<std::array<int, 3>, 2> children{{{a, m, c}, {m, b, c}}};
   replace(f, children, faces_[f].halvings + 1);
-  ++bisections_;
 }
 
 void MetameshRefinement::blue_split(std::size_t f, int unsplit_edge) {
@@ -216,17 +211,17 @@ MatrixX3i MetameshRefinement::live_faces() const {
 // The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
 // the target the middle of its 3D edge, which lies on the target's surface (VI.17).
 int MetameshRefinement::midpoint(int a, int b) {
-  const auto [it, added] = midpoint_.emplace(key(a, b), static_cast<int>(param_.size()));
+  const auto [it, added] = midpoint_.emplace(edge_key(a, b), static_cast<int>(param_.size()));
   if (added) {
     Vec3 p = 0.5 * (param_[a] + param_[b]);
     if (domain_ == WarpDomain::kSphere) p.normalize();
     param_.push_back(p);
     target_.push_back(0.5 * (target_[a] + target_[b]));
-    const bool rim = boundary_edges_.count(key(a, b)) > 0;
+    const bool rim = boundary_edges_.count(edge_key(a, b)) > 0;
     on_boundary_.push_back(rim ? 1 : 0);
     if (rim) {
-      boundary_edges_.insert(key(a, it->second));
-      boundary_edges_.insert(key(it->second, b));
+      boundary_edges_.insert(edge_key(a, it->second));
+      boundary_edges_.insert(edge_key(it->second, b));
     }
   }
   return it->second;

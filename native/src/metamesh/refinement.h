@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "detail/edge_key.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
 
@@ -43,7 +44,7 @@ class MetameshRefinement {
   WarpDomain domain() const { return domain_; }
   // Whether vertex v lies on the rim: a boundary vertex of the target or a midpoint of a boundary edge.
   bool on_boundary(int v) const { return on_boundary_[static_cast<std::size_t>(v)] != 0; }
-  bool is_boundary_edge(int a, int b) const { return boundary_edges_.count(key(a, b)) > 0; }
+  bool is_boundary_edge(int a, int b) const { return boundary_edges_.count(edge_key(a, b)) > 0; }
 
   // Barycentric coordinates of sample p in face f.
   Eigen::Vector3d barycentric_of(std::size_t f, int p) const;
@@ -82,13 +83,9 @@ class MetameshRefinement {
   std::size_t red_splits() const { return red_; }
   std::size_t green_splits() const { return green_; }
   std::size_t blue_splits() const { return blue_; }
-  std::size_t bisections() const { return bisections_; }
 
  private:
-  static long long key(int a, int b) {
-    return static_cast<long long>(std::min(a, b)) * (1LL << 31) + std::max(a, b);
-  }
-  bool has_midpoint(int a, int b) const { return midpoint_.count(key(a, b)) > 0; }
+  bool has_midpoint(int a, int b) const { return midpoint_.count(edge_key(a, b)) > 0; }
   int midpoint(int a, int b);
   void green_split(std::size_t f, int edge);
   void blue_split(std::size_t f, int unsplit_edge);
@@ -104,7 +101,7 @@ class MetameshRefinement {
   std::unordered_map<long long, int> midpoint_;
   std::unordered_set<long long> boundary_edges_;
   std::vector<char> on_boundary_;
-  std::size_t red_ = 0, green_ = 0, blue_ = 0, bisections_ = 0;
+  std::size_t red_ = 0, green_ = 0, blue_ = 0;
 };
 
 }  // namespace meshmorph::detail

@@ -4,10 +4,11 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "detail/edge_key.h"
+
 namespace meshmorph::detail {
 namespace {
 
-long long edge_key(int a, int b) { return static_cast<long long>(std::min(a, b)) * (1LL << 31) + std::max(a, b); }
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 }  // namespace

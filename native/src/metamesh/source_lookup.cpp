@@ -2,12 +2,9 @@
 
 #include <algorithm>
 
+#include "detail/edge_key.h"
+
 namespace meshmorph::detail {
-namespace {
-
-long long edge_key(int a, int b) { return static_cast<long long>(std::min(a, b)) * (1LL << 31) + std::max(a, b); }
-
-}  // namespace
 
 SourceLookup::SourceLookup(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss, const VerticesRef& St,
                            const FacesRef& Ft, WarpDomain domain)

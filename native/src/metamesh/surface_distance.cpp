@@ -54,11 +54,9 @@ class TriangleGrid {
         best = std::min(best, (q - p).squaredNorm());
       }
     };
+    auto ring = [&](int x, int y, int z) { return std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}); };
     const int largest = std::max({size_[0], size_[1], size_[2]});
     for (int r = 0; r <= largest; ++r) {
-      auto ring = [&](int x, int y, int z) {
-        return std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])});
-      };
       for (int x = c[0] - r; x <= c[0] + r; ++x)
         for (int y = c[1] - r; y <= c[1] + r; ++y)
           for (int z = c[2] - r; z <= c[2] + r; ++z)
