@@ -26,6 +26,16 @@ add_library(meshmorph_core STATIC
   src/metamesh/source_lookup.cpp
   src/metamesh/pseudo_metamesh.cpp
   src/metamesh/surface_distance.cpp
+  src/detail/orientation.cpp
+  src/correspond/symmetric_dirichlet.cpp
+  src/correspond/common_mesh.cpp
+  src/correspond/barrier_newton.cpp
+  src/correspond/landmark_phase.cpp
+  src/correspond/map_walk.cpp
+  src/correspond/coarse_domain.cpp
+  src/correspond/approximation_phase.cpp
+  src/correspond/common_triangulation.cpp
+  src/morph/check_pairs.cpp
   src/morph/morph.cpp
   src/warp/laplacian_warp.cpp
 )
@@ -33,8 +43,10 @@ target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # the morph maps both meshes at once
+# CGAL (header-only) for exact orientation predicates; its exact fallback needs GMP and MPFR.
+find_package(CGAL REQUIRED)
 target_link_libraries(meshmorph_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE OpenMeshCore OpenMeshTools)
+  PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL)
 # -Wno-maybe-uninitialized: OpenMesh's PropertyT::push_back() appends a default-constructed VectorT,
 # whose coordinates are left uninitialized on purpose; GCC 12 flags it, after inlining, in every
 # source that adds a vertex, and a pragma cannot reach that location.

@@ -1,5 +1,5 @@
-// meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K]
-//                 [--max-error PERCENT] [--stages DIR] [--json]
+// meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--method common|thesis] [--tolerance PERCENT]
+//                 [--frames N] [--radius R] [--steps K] [--max-error PERCENT] [--stages DIR] [--json]
 
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +45,7 @@ void write_stages(const std::filesystem::path& folder, const std::vector<MorphSt
 }  // namespace
 
 int run_morph(const std::vector<std::string>& words) {
-  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages"});
+  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages", "method", "tolerance"});
   if (args.positional.size() != 2) throw UsageError("morph takes a source and a target mesh file");
   const std::string& source_path = args.positional[0];
   const std::string& target_path = args.positional[1];
@@ -60,6 +60,18 @@ int run_morph(const std::vector<std::string>& words) {
     if (options.metamesh.max_error_percent < 0) throw UsageError("--max-error must be 0 (off) or a positive percentage");
   }
 
+  if (args.has("method")) {
+    try {
+      options.method = parse_morph_method(args.value("method"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--method must be common or thesis, not '" + args.value("method") + "'");
+    }
+  }
+  if (args.has("tolerance")) {
+    options.common.tolerance_percent = number(args, "tolerance");
+    if (!(options.common.tolerance_percent >= 0.01 && options.common.tolerance_percent <= 100))
+      throw UsageError("--tolerance must be a percentage from 0.01 to 100");
+  }
   options.keep_stages = args.has("stages");
 
   const ReadMeshResult source = read_mesh(source_path);

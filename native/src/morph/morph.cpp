@@ -6,6 +6,7 @@
 
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
+#include "meshmorph/morph/check_pairs.h"
 #include "meshmorph/parameterize/parameterize.h"
 #include "meshmorph/validate/validate_mesh.h"
 
@@ -18,7 +19,7 @@ double since(Clock::time_point start) { return std::chrono::duration<double>(Clo
 // One input's intermediate meshes: the simplified mesh its sphere map started from, in the input's
 // coordinates (collapses keep positions), and its map before and after alignment.
 void keep_stages(const std::string& side, const VerticesRef& V, const FacesRef& F, const Parameterization& map,
-                 const MatrixX3d& aligned, std::vector<MorphStage>& stages) {
+                 const MatrixX3d* aligned, std::vector<MorphStage>& stages) {
   if (!map.simplified_index.empty()) {
     MorphStage simplified{side + "_simplified", {MatrixX3d(static_cast<Eigen::Index>(map.simplified_index.size()), 3),
                                                  map.simplified_faces},
@@ -28,10 +29,18 @@ void keep_stages(const std::string& side, const VerticesRef& V, const FacesRef& 
     stages.push_back(std::move(simplified));
   }
   stages.push_back({side + "_map", {map.P, MatrixX3i(F)}, {}});
-  stages.push_back({side + "_aligned", {aligned, MatrixX3i(F)}, {}});
+  if (aligned) stages.push_back({side + "_aligned", {*aligned, MatrixX3i(F)}, {}});
 }
 
 }  // namespace
+
+MorphMethod parse_morph_method(const std::string& name) {
+  if (name == "common") return MorphMethod::kCommon;
+  if (name == "thesis") return MorphMethod::kThesis;
+  throw std::invalid_argument("unknown morph method '" + name + "' (common or thesis)");
+}
+
+const char* to_string(MorphMethod method) { return method == MorphMethod::kCommon ? "common" : "thesis"; }
 
 MatrixX3d MorphResult::at(double t) const { return ((1.0 - t) * source + t * target).eval(); }
 
@@ -56,6 +65,7 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   r["domain"] = to_string(source_mesh.topology);
   r["input"] = {{"source", {{"vertices", Vs.rows()}, {"faces", Fs.rows()}}},
                 {"target", {{"vertices", Vt.rows()}, {"faces", Ft.rows()}}}};
+  check_pairs(pairs, Fs, Vs.rows(), Ft, Vt.rows(), domain == WarpDomain::kDisk);
   r["seconds"]["validate"] = since(t);
 
   report_progress(0.1, "parameterize");
@@ -74,42 +84,70 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   r["parameterization"] = {{"source", source_map.report}, {"target", target_map.report}};
   MESHMORPH_REQUIRE(source_map.valid && target_map.valid, Error, "a parameterization folded");
 
-  report_progress(0.7, "align");
-  t = Clock::now();
-  const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
-  r["seconds"]["align"] = since(t);
-  if (options.keep_stages) {
-    keep_stages("source", Vs, Fs, source_map, aligned.source, result.stages);
-    keep_stages("target", Vt, Ft, target_map, aligned.target, result.stages);
-  }
-  r["alignment"] = {{"pairs", pairs.size()},
-                    {"landmark_gap", aligned.landmark_gap},
-                    {"source", to_json(aligned.source_report)},
-                    {"target", to_json(aligned.target_report)}};
+  r["method"] = to_string(options.method);
+  MatrixX3d source_shape, target_shape;
+  if (options.method == MorphMethod::kCommon) {
+    report_progress(0.7, "correspond");
+    t = Clock::now();
+    CommonTriangulationOptions common = options.common;
+    common.keep_going = [&] { return !options.progress || options.progress(0.8, "correspond"); };
+    CommonTriangulation T =
+        build_common_triangulation(Vs, Fs, source_map.P, Vt, Ft, target_map.P, domain, pairs, common);
+    r["seconds"]["correspond"] = since(t);
+    r["correspondence"] = to_json(T.report);
+    r["alignment"] = {{"pairs", pairs.size()}, {"landmark_gap", T.report.landmarks.landmark_error}};
+    r["metamesh"] = {{"vertices", T.source.rows()}, {"faces", T.F.rows()},
+                     {"tolerance_percent", options.common.tolerance_percent}};
+    if (options.keep_stages) {
+      keep_stages("source", Vs, Fs, source_map, nullptr, result.stages);
+      keep_stages("target", Vt, Ft, target_map, nullptr, result.stages);
+      result.stages.push_back({"common_source_domain", {T.source_domain, T.F}, {}});
+      result.stages.push_back({"common_target_domain", {T.target_domain, T.F}, {}});
+    }
+    result.F = std::move(T.F);
+    source_shape = std::move(T.source);
+    target_shape = std::move(T.target);
+  } else {
+    report_progress(0.7, "align");
+    t = Clock::now();
+    const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
+    r["seconds"]["align"] = since(t);
+    if (options.keep_stages) {
+      keep_stages("source", Vs, Fs, source_map, &aligned.source, result.stages);
+      keep_stages("target", Vt, Ft, target_map, &aligned.target, result.stages);
+    }
+    r["alignment"] = {{"pairs", pairs.size()},
+                      {"landmark_gap", aligned.landmark_gap},
+                      {"source", to_json(aligned.source_report)},
+                      {"target", to_json(aligned.target_report)}};
 
-  report_progress(0.85, "metamesh");
-  t = Clock::now();
-  PseudoMetamesh mm =
-      build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, options.metamesh);
-  r["seconds"]["metamesh"] = since(t);
-  r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
-                   {"crowded_faces", mm.crowded_faces}, {"inserted_vertices", mm.inserted_vertices},
-                   {"error_splits", mm.error_splits},
-                   {"coarse_faces", mm.coarse_faces}, {"max_error_percent", options.metamesh.max_error_percent},
-                   {"red_splits", mm.red_splits}, {"green_splits", mm.green_splits},
-                   {"blue_splits", mm.blue_splits}};
+    report_progress(0.85, "metamesh");
+    t = Clock::now();
+    PseudoMetamesh mm =
+        build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, options.metamesh);
+    r["seconds"]["metamesh"] = since(t);
+    r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
+                     {"crowded_faces", mm.crowded_faces}, {"inserted_vertices", mm.inserted_vertices},
+                     {"error_splits", mm.error_splits},
+                     {"coarse_faces", mm.coarse_faces}, {"max_error_percent", options.metamesh.max_error_percent},
+                     {"red_splits", mm.red_splits}, {"green_splits", mm.green_splits},
+                     {"blue_splits", mm.blue_splits}};
+    result.F = std::move(mm.F);
+    source_shape = std::move(mm.source);
+    target_shape = std::move(mm.target);
+  }
   report_progress(0.95, "measure");
   t = Clock::now();
   // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal. The
   // two are independent; the source's is measured on a second thread (its future waits for it, also
   // when the target's throws), so that their grids are built at the same time.
-  auto source_error = std::async(std::launch::async, [&] { return hausdorff_percent(mm.source, mm.F, Vs, Fs); });
-  const double target_error = hausdorff_percent(mm.target, mm.F, Vt, Ft);
+  auto source_error =
+      std::async(std::launch::async, [&] { return hausdorff_percent(source_shape, result.F, Vs, Fs); });
+  const double target_error = hausdorff_percent(target_shape, result.F, Vt, Ft);
   r["approximation"] = {{"source_hausdorff_percent", source_error.get()}, {"target_hausdorff_percent", target_error}};
   r["seconds"]["measure"] = since(t);
-  result.F = std::move(mm.F);
-  result.source = std::move(mm.source);
-  result.target = std::move(mm.target);
+  result.source = std::move(source_shape);
+  result.target = std::move(target_shape);
   r["seconds"]["total"] = since(start);
   report_progress(1.0, "done");
   return result;

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "detail/best_rotation.h"
 #include "meshmorph/error.h"
 #include "meshmorph/parameterize/sphere_validity.h"
 #include "meshmorph/warp/mesh_quality.h"
@@ -65,27 +66,6 @@ void reproject(MatrixX3d& P, WarpDomain domain, const std::vector<char>& boundar
       if (boundary[i] || r > 1.0) P.row(i) /= r;  // boundary back onto the circle, interior inside it
     }
   }
-}
-
-// The rotation R (about the centre of the sphere or disk) that brings the points A closest to B in
-// the least-squares sense (Kabsch); a rotation cannot fold a map, and it takes most of the travel
-// out of the warp. In the disk it turns about the z axis only.
-Eigen::Matrix3d best_rotation(const MatrixX3d& A, const MatrixX3d& B, WarpDomain domain) {
-  Eigen::Matrix3d H = A.transpose() * B;
-  if (domain == WarpDomain::kDisk) {
-    const double angle = std::atan2(H(0, 1) - H(1, 0), H(0, 0) + H(1, 1));
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    R.topLeftCorner<2, 2>() << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-    return R;
-  }
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d R = svd.matrixV() * svd.matrixU().transpose();
-  if (R.determinant() < 0) {  // a reflection would turn the map inside out
-    Eigen::Matrix3d V = svd.matrixV();
-    V.col(2) *= -1;
-    R = V * svd.matrixU().transpose();
-  }
-  return R;
 }
 
 std::string pair_name(const std::vector<std::string>& names, std::size_t k) {
@@ -246,7 +226,7 @@ AlignResult align_features(const VerticesRef& Ps, const FacesRef& Fs, const Vert
     A.row(k) = Ps.row(pairs[k].source);
     B.row(k) = Pt.row(pairs[k].target);
   }
-  const MatrixX3d turned = Ps * best_rotation(A, B, domain).transpose();
+  const MatrixX3d turned = Ps * detail::best_rotation(A, B, domain == WarpDomain::kSphere).transpose();
   MatrixX3d goals(static_cast<Eigen::Index>(n), 3);
   std::vector<int> source_controls, target_controls;
   for (std::size_t k = 0; k < n; ++k) {

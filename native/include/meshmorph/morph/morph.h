@@ -6,15 +6,28 @@
 
 #include <nlohmann/json.hpp>
 
+#include "meshmorph/correspond/common_triangulation.h"
 #include "meshmorph/metamesh/pseudo_metamesh.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
 
 namespace meshmorph {
 
+// How the two maps are brought into correspondence and the metamesh made:
+//   kCommon: one common triangulation optimized under an injectivity barrier (common_triangulation.h);
+//            it never folds, and lifted onto the source it is the source surface;
+//   kThesis: the thesis's stepped RBF warp (§V) and pseudo-metamesh (§VI.3), for its tables.
+enum class MorphMethod { kCommon, kThesis };
+
+// "common" or "thesis"; throws std::invalid_argument.
+MorphMethod parse_morph_method(const std::string& name);
+const char* to_string(MorphMethod method);
+
 struct MorphOptions {
-  AlignOptions align;
-  MetameshOptions metamesh;
+  MorphMethod method = MorphMethod::kCommon;
+  CommonTriangulationOptions common;  // its keep_going is set by morph() from `progress`
+  AlignOptions align;         // kThesis
+  MetameshOptions metamesh;   // kThesis
   // Called between stages with the fraction done and the stage's name; returning false cancels
   // (CancelledError).
   std::function<bool(double, const std::string&)> progress;
@@ -23,11 +36,12 @@ struct MorphOptions {
 };
 
 // An intermediate mesh of the morph, in the order the pipeline makes them:
-//   "source_simplified", "source_map", "source_aligned", then the same for "target_".
+//   "source_simplified", "source_map", "source_aligned", then the same for "target_"; with kCommon
+//   also "common_source_domain" and "common_target_domain", T in each input's domain.
 // *_simplified: the simplified mesh the sphere map started from, in the input's coordinates, with
 //   index[i] the input index of its vertex i (absent on the disk, which is mapped unsimplified);
-// *_map: the parameterization before alignment, *_aligned: after it; both in the input's vertex
-//   order and faces (index empty).
+// *_map: the parameterization before alignment, *_aligned: after it (kThesis only); both in the
+//   input's vertex order and faces (index empty).
 struct MorphStage {
   std::string name;
   TriangleMesh mesh;

@@ -1,0 +1,83 @@
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "meshmorph/types.h"
+#include "meshmorph/warp/align_features.h"
+
+namespace meshmorph {
+
+// What one optimization phase of the common triangulation did.
+struct CorrespondPhaseReport {
+  int iterations = 0;         // Newton steps
+  int edge_splits = 0;        // remeshing where the landmarks' pull stalled
+  int weight_raises = 0;      // times the pull was made stronger
+  double landmark_error = 0;  // largest distance of a landmark from its partner in the target's domain
+  double energy = 0;          // symmetric Dirichlet of the map between the two embeddings per unit area (4: rigid)
+  double seconds = 0;
+};
+
+// The approximation phase: refinement until T lifted onto the target is within the tolerance.
+struct ApproximationReport {
+  int rounds = 0;
+  int edge_splits = 0;
+  double max_error_percent = 0;          // the bound after refining on the target, % of its bounding-box diagonal
+  double source_max_error = 0;           // the same on the source, % of its diagonal
+  std::size_t faces_over = 0;            // faces still over the tolerance (when the vertex cap stopped it)
+  std::size_t faces_facing_against = 0;  // lifted faces whose normal opposes the target's under their centre
+  std::size_t source_faces_facing_against = 0;  // the same on the source
+  bool capped = false;                   // the vertex cap stopped the refinement
+  double seconds = 0;
+};
+
+struct CommonTriangulationReport {
+  CorrespondPhaseReport landmarks, distortion;
+  ApproximationReport approximation;
+  int vertex_cap = 0;
+  bool fold_free_source = false, fold_free_target = false;  // certified by exact orientation tests
+  double seconds = 0;
+};
+
+nlohmann::json to_json(const CommonTriangulationReport& report);
+
+struct CommonTriangulationOptions {
+  // T lifted onto each input stays within this distance of it, in % of that input's bounding-box diagonal.
+  double tolerance_percent = 0.25;
+  // The most vertices T may get; 0: 2 (N_s + N_t) + 20,000. The report says when it stopped refining.
+  int max_vertices = 0;
+  // Called inside the long loops; returning false cancels (CancelledError).
+  std::function<bool()> keep_going;
+};
+
+// One triangulation T with an embedding in each input's domain, bijective between the two maps and
+// landmark-exact. T starts as a coarse, well-shaped triangulation of the domain (an icosphere, or
+// rings of a disk) with the source's landmarks as vertices, its target embedding that domain turned
+// toward the target's landmarks. The landmarks are pulled onto their partners under a symmetric
+// Dirichlet barrier, with edge splits where the pull stalls (phase 1); the distortion is lowered with
+// the landmarks held (phase 2); then T is refined by edge splits until, lifted onto each input through
+// that input's map, it is within the tolerance of both everywhere (phase 3). Splits at the edges'
+// midpoints keep every face positive, and both embeddings are certified at the end.
+struct CommonTriangulation {
+  MatrixX3i F;              // counter-clockwise seen from outside, like the inputs
+  MatrixX3d source;         // on the source surface (t = 0)
+  MatrixX3d target;         // on the target surface (t = 1)
+  MatrixX3d source_domain;  // T in the source's domain (unit sphere or disk)
+  MatrixX3d target_domain;  // T in the target's domain
+  CommonTriangulationReport report;
+};
+
+// @param[in] Vs, Fs, Ps  the source mesh and its fold-free map (unit-sphere points, or (u, v, 0))
+// @param[in] Vt, Ft, Pt  the target mesh and its fold-free map, in a domain of the same kind
+// @param[in] pairs       checked feature pairs (indices in range, no vertex twice)
+// @throws InvalidPairsError when the landmarks' order around one another differs between the two maps,
+//         naming the pairs; CancelledError
+CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
+                                               const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& Pt,
+                                               WarpDomain domain, const std::vector<FeaturePair>& pairs,
+                                               const CommonTriangulationOptions& options = {});
+
+}  // namespace meshmorph

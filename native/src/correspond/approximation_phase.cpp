@@ -1,0 +1,170 @@
+#include "correspond/approximation_phase.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "detail/edge_key.h"
+#include "detail/parallel_for.h"
+#include "meshmorph/error.h"
+
+namespace meshmorph::correspond {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+MatrixX3d rows_of(const std::vector<Vec3>& points) {
+  MatrixX3d M(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  return M;
+}
+
+MatrixX3i rows_of(const std::vector<Face>& faces) {
+  MatrixX3i M(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    M.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
+  return M;
+}
+
+// The bound of every face of T (see the header); +infinity where a walk gave up.
+std::vector<double> face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& target,
+                                const std::vector<SurfacePoint>& on_target, const std::vector<Vec3>& y) {
+  const std::size_t m = T.faces.size();
+  std::vector<double> error(m, 0.0);
+  // The target's vertices inside T's faces.
+  const PointLocator locator(rows_of(E), rows_of(T.faces), T.sphere ? WarpDomain::kSphere : WarpDomain::kDisk);
+  const Eigen::Index nt = target.S().rows();
+  std::vector<SurfacePoint> in_T(static_cast<std::size_t>(nt));
+  detail::parallel_blocks(static_cast<std::size_t>(nt), [&](std::size_t begin, std::size_t end) {
+    int hint = 0;
+    for (std::size_t j = begin; j < end; ++j) {
+      in_T[j] = locator.locate(target.S().row(static_cast<Eigen::Index>(j)).transpose(), hint);
+      hint = in_T[j].face;
+    }
+  });
+  for (Eigen::Index j = 0; j < nt; ++j) {
+    const SurfacePoint& p = in_T[static_cast<std::size_t>(j)];
+    const Face& f = T.faces[p.face];
+    const Vec3 value = p.bary[0] * y[f[0]] + p.bary[1] * y[f[1]] + p.bary[2] * y[f[2]];
+    error[p.face] = std::max(error[p.face], (value - target.V().row(j).transpose()).norm());
+  }
+  // The target's edges crossing T's edges, each edge of T once.
+  std::vector<long long> keys;
+  keys.reserve(3 * m);
+  for (const Face& f : T.faces)
+    for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(f[k], f[(k + 1) % 3]));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<double> edge_error(keys.size(), 0.0);
+  detail::parallel_blocks(keys.size(), [&](std::size_t begin, std::size_t end) {
+    std::vector<InputMap::Crossing> crossings;
+    for (std::size_t e = begin; e < end; ++e) {
+      const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
+      if (!target.crossings(E[u], on_target[u].face, E[v], crossings)) {
+        edge_error[e] = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      for (const auto& c : crossings)
+        edge_error[e] = std::max(edge_error[e], (c.position - (y[u] + c.mu * (y[v] - y[u]))).norm());
+    }
+  });
+  // An edge's error belongs to both faces beside it.
+  const auto error_of = [&](int u, int v) {
+    const auto it = std::lower_bound(keys.begin(), keys.end(), detail::edge_key(u, v));
+    return edge_error[static_cast<std::size_t>(it - keys.begin())];
+  };
+  for (std::size_t f = 0; f < m; ++f)
+    for (int k = 0; k < 3; ++k) error[f] = std::max(error[f], error_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
+  return error;
+}
+// Whether the lifted face faces against the target face under its centre in the domain.
+bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& target,
+                   const std::vector<SurfacePoint>& on_target, const std::vector<Vec3>& y, std::size_t f) {
+  const Face& face = T.faces[f];
+  const Vec3 n = (y[face[1]] - y[face[0]]).cross(y[face[2]] - y[face[0]]);
+  Vec3 centre = (E[face[0]] + E[face[1]] + E[face[2]]) / 3.0;
+  if (T.sphere) centre.normalize();
+  const SurfacePoint p = target.locate(centre, on_target[face[0]].face);
+  return n.dot(target.normal(p.face)) < 0;
+}
+
+}  // namespace
+
+void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l) {
+  // Vertices already lifted keep their point; a new one starts its search at the face it was given.
+  const std::size_t n = static_cast<std::size_t>(T.vertices()), known = l.x.size();
+  l.on.resize(n);
+  l.x.resize(n);
+  detail::parallel_for(n - std::min(n, known), [&](std::size_t k) {
+    const std::size_t i = known + k;
+    l.on[i] = input.locate(E[i], l.on[i].face);
+    l.x[i] = input.lift(l.on[i]);
+  });
+}
+
+ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
+                                     double source_tolerance, double target_tolerance, int max_vertices,
+                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going) {
+  const auto start = Clock::now();
+  ApproximationReport report;
+  constexpr int kMaxRounds = 80;
+  for (;;) {
+    if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+    lift(T, T.a, source, on_source);
+    lift(T, T.b, target, on_target);
+    const std::vector<double> es = face_errors(T, T.a, source, on_source.on, on_source.x);
+    const std::vector<double> et = face_errors(T, T.b, target, on_target.on, on_target.x);
+    std::vector<int> over;
+    report.source_max_error = report.max_error_percent = 0;
+    report.source_faces_facing_against = report.faces_facing_against = 0;
+    for (std::size_t f = 0; f < T.faces.size(); ++f) {
+      report.source_max_error = std::max(report.source_max_error, es[f]);
+      report.max_error_percent = std::max(report.max_error_percent, et[f]);
+      const bool against_s = faces_against(T, T.a, source, on_source.on, on_source.x, f);
+      const bool against_t = faces_against(T, T.b, target, on_target.on, on_target.x, f);
+      report.source_faces_facing_against += against_s;
+      report.faces_facing_against += against_t;
+      // Facing is reported, not refined on: where an input's own faces turn sharply (cow has 8 facing
+      // against their neighbours), splitting would not end.
+      if (es[f] > source_tolerance || et[f] > target_tolerance) over.push_back(static_cast<int>(f));
+    }
+    report.faces_over = over.size();
+    if (over.empty() || report.rounds >= kMaxRounds) break;
+    if (T.vertices() >= max_vertices) {
+      report.capped = true;
+      break;
+    }
+    ++report.rounds;
+    // Each face over its tolerance has its longest edge in that side's domain split (both faces beside
+    // it): longest-edge bisection in the domain keeps the shapes bounded and the faces shrinking, which
+    // lengths on the surface do not where a map squeezes much surface into little domain.
+    std::vector<std::pair<int, int>> split;
+    for (const int f : over) {
+      const std::vector<Vec3>& E = et[f] > target_tolerance ? T.b : T.a;
+      const auto length = [&](int u, int v) { return (E[u] - E[v]).squaredNorm(); };
+      const Face& face = T.faces[f];
+      int longest = 0;
+      for (int k = 1; k < 3; ++k)
+        if (length(face[k], face[(k + 1) % 3]) > length(face[longest], face[(longest + 1) % 3])) longest = k;
+      split.push_back(std::minmax(face[longest], face[(longest + 1) % 3]));
+    }
+    std::sort(split.begin(), split.end());
+    split.erase(std::unique(split.begin(), split.end()), split.end());
+    EdgeFaces edges(T.faces);
+    for (const auto& [u, v] : split) {
+      if (T.vertices() >= max_vertices) break;
+      if (edges.of(u, v)[0] < 0 && edges.of(u, v)[1] < 0) continue;
+      split_edge(T, edges, u, v);
+      on_source.on.push_back({on_source.on[u].face, Vec3::Zero()});  // where its searches start
+      on_target.on.push_back({on_target.on[u].face, Vec3::Zero()});
+      ++report.edge_splits;
+    }
+  }
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace meshmorph::correspond

@@ -1,0 +1,37 @@
+#pragma once
+// Phase 3 of the common triangulation: T lifted onto each input through that input's map, refined by
+// edge splits until both lifted shapes are within a tolerance of their inputs everywhere.
+//
+// The bound: on each face of T, the lifted face and the target surface over it are both piecewise
+// linear in the domain, with breaks only at T's corners (where they agree), at the target's vertices
+// inside the face and where the target's edges cross T's edges. Their largest distance is at those
+// points, and each is measured; in the disk this is exact, on the sphere up to the curvature of the
+// domain over one face.
+
+#include <vector>
+
+#include "correspond/common_mesh.h"
+#include "correspond/landmark_phase.h"
+#include "correspond/map_walk.h"
+
+namespace meshmorph::correspond {
+
+
+// Where T's vertices lie on one input: a surface point and its 3D position each.
+struct Lifting {
+  std::vector<SurfacePoint> on;
+  std::vector<Vec3> x;
+};
+
+// Lifts the vertices of T that l does not hold yet through their embedding E (T.a or T.b) onto the
+// input; l.on[i].face, where given, is the face its search starts from.
+void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l);
+
+// Refines T until every face is within its tolerance of both inputs by the bound above (in each
+// input's units) and faces the same way as each input under its centre, or T reaches `max_vertices`.
+// The report's errors are in the inputs' units until the caller scales them.
+ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
+                                     double source_tolerance, double target_tolerance, int max_vertices,
+                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going);
+
+}  // namespace meshmorph::correspond

@@ -1,0 +1,198 @@
+#include "correspond/barrier_newton.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <cmath>
+#include <limits>
+
+#include "detail/orientation.h"
+#include "detail/parallel_for.h"
+
+namespace meshmorph::correspond {
+namespace {
+
+using Mat32 = Eigen::Matrix<double, 3, 2>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// The directions a vertex may move in: the sphere's tangent plane, the disk's plane, or the circle's
+// tangent on the rim; columns beyond the vertex's unknowns are zero.
+Mat32 tangent_basis(bool sphere, bool rim, int dofs, const Vec3& p) {
+  Mat32 U = Mat32::Zero();
+  if (dofs == 0) return U;
+  if (sphere) {
+    const Vec3 helper = std::abs(p.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 t1 = p.cross(helper).normalized();
+    U.col(0) = t1;
+    U.col(1) = p.cross(t1).normalized();
+  } else if (rim) {
+    U.col(0) = Vec3(-p.y(), p.x(), 0).normalized();
+  } else {
+    U.col(0) = Vec3::UnitX();
+    U.col(1) = Vec3::UnitY();
+  }
+  return U;
+}
+
+// Moves p by U * d and back into the domain.
+Vec3 retract(bool sphere, bool rim, const Vec3& p, const Mat32& U, const Eigen::Vector2d& d) {
+  if (sphere) return (p + U * d).normalized();
+  if (rim) {
+    const double angle = std::atan2(p.y(), p.x()) + d.x();  // U's column is the unit tangent: d is arc length
+    return Vec3(std::cos(angle), std::sin(angle), 0);
+  }
+  return p + U * d;
+}
+
+// The nearest positive semi-definite matrix: negative eigenvalues clamped to zero.
+Mat6 project_positive(const Mat6& H) {
+  Eigen::SelfAdjointEigenSolver<Mat6> eig(H);
+  const Vec6 lambda = eig.eigenvalues().cwiseMax(0.0);
+  return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+}  // namespace
+
+struct BarrierNewton::Solver {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  bool analyzed = false;
+};
+
+BarrierNewton::BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held)
+    : solver_(std::make_unique<Solver>()) {
+  const int n = T.vertices();
+  dofs_.assign(static_cast<std::size_t>(n), 2);
+  for (int i = 0; i < n; ++i)
+    if (!T.sphere && T.rim[i]) dofs_[i] = 1;
+  for (int i = 0; i < n; ++i)
+    if (held[i]) dofs_[i] = 0;
+  dof_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i)
+    if (dofs_[i]) {
+      dof_[i] = unknowns_;
+      unknowns_ += dofs_[i];
+    }
+  references_.reserve(T.faces.size());
+  for (const Face& f : T.faces) {
+    references_.push_back(make_reference(reference[f[0]], reference[f[1]], reference[f[2]]));
+    reference_area_ += references_.back().area;
+  }
+}
+
+BarrierNewton::~BarrierNewton() = default;
+
+double BarrierNewton::energy(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls) const {
+  // Faces are summed in blocks of a fixed size, so the total does not depend on the thread count.
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t m = T.faces.size(), blocks = (m + kBlock - 1) / kBlock;
+  std::vector<double> partial(blocks, 0.0);
+  detail::parallel_for(blocks, [&](std::size_t k) {
+    double sum = 0;
+    for (std::size_t f = k * kBlock; f < std::min(m, (k + 1) * kBlock); ++f) {
+      const Face& face = T.faces[f];
+      sum += symmetric_dirichlet(references_[f], b[face[0]], b[face[1]], b[face[2]]);
+    }
+    partial[k] = sum;
+  });
+  double total = 0;
+  for (const double p : partial) total += p;
+  for (const Pull& p : pulls) total += p.weight * (b[p.vertex] - p.goal).squaredNorm();
+  return total;
+}
+
+NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) const {
+  const int n = T.vertices();
+  std::vector<Mat32> U(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) U[i] = tangent_basis(T.sphere, !T.sphere && T.rim[i], dofs_[i], T.b[i]);
+
+  // Per face: gradient and projected Hessian in the corners' tangent unknowns.
+  const std::size_t m = T.faces.size();
+  std::vector<Vec6> g_local(m);
+  std::vector<Mat6> H_local(m);
+  detail::parallel_for(m, [&](std::size_t f) {
+    const Face& face = T.faces[f];
+    double e = 0;
+    Eigen::Matrix<double, 9, 1> g9;
+    Eigen::Matrix<double, 9, 9> H9;
+    if (!symmetric_dirichlet(references_[f], T.b[face[0]], T.b[face[1]], T.b[face[2]], e, g9, H9)) {
+      g_local[f].setZero();
+      H_local[f].setZero();
+      return;
+    }
+    Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
+    for (int c = 0; c < 3; ++c) J.block<3, 2>(3 * c, 2 * c) = U[face[c]];
+    g_local[f] = J.transpose() * g9;
+    H_local[f] = project_positive(J.transpose() * H9 * J);
+  });
+
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(unknowns_);
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(m * 36 + static_cast<std::size_t>(unknowns_));
+  for (std::size_t f = 0; f < m; ++f) {
+    const Face& face = T.faces[f];
+    for (int r = 0; r < 6; ++r) {
+      const int vr = face[r / 2];
+      if (r % 2 >= dofs_[vr]) continue;
+      const int row = dof_[vr] + r % 2;
+      g[row] += g_local[f][r];
+      for (int c = 0; c < 6; ++c) {
+        const int vc = face[c / 2];
+        if (c % 2 >= dofs_[vc]) continue;
+        triplets.emplace_back(row, dof_[vc] + c % 2, H_local[f](r, c));
+      }
+    }
+  }
+  for (const Pull& p : pulls) {
+    const Eigen::Vector2d pull = U[p.vertex].transpose() * (2 * p.weight * (T.b[p.vertex] - p.goal));
+    for (int j = 0; j < dofs_[p.vertex]; ++j) {
+      g[dof_[p.vertex] + j] += pull[j];
+      triplets.emplace_back(dof_[p.vertex] + j, dof_[p.vertex] + j, 2 * p.weight);
+    }
+  }
+  // A small ridge keeps the system definite where the projection left a null direction.
+  double diagonal = 0;
+  for (const auto& t : triplets)
+    if (t.row() == t.col()) diagonal += t.value();
+  const double ridge = 1e-9 * diagonal / std::max(unknowns_, 1) + 1e-300;
+  for (int i = 0; i < unknowns_; ++i) triplets.emplace_back(i, i, ridge);
+
+  Eigen::SparseMatrix<double> H(unknowns_, unknowns_);
+  H.setFromTriplets(triplets.begin(), triplets.end());
+  if (!solver_->analyzed) {
+    solver_->ldlt.analyzePattern(H);
+    solver_->analyzed = true;
+  }
+  solver_->ldlt.factorize(H);
+  NewtonStep result;
+  result.energy_before = energy(T, T.b, pulls);
+  result.energy_after = result.energy_before;
+  if (solver_->ldlt.info() != Eigen::Success) return result;
+  const Eigen::VectorXd d = solver_->ldlt.solve(-g);
+  const double slope = g.dot(d);
+  if (!(slope < 0)) return result;
+
+  // Backtracking: the largest fraction of the step that keeps every face positive and lowers the energy.
+  std::vector<Vec3> trial = T.b;
+  for (double alpha = 1.0; alpha > 1e-10; alpha *= 0.5) {
+    for (int i = 0; i < n; ++i) {
+      if (!dofs_[i]) continue;
+      Eigen::Vector2d di(d[dof_[i]], dofs_[i] > 1 ? d[dof_[i] + 1] : 0.0);
+      trial[i] = retract(T.sphere, !T.sphere && T.rim[i], T.b[i], U[i], alpha * di);
+    }
+    if (!all_positive(T, trial)) {
+      continue;
+    }
+    const double e = energy(T, trial, pulls);
+    if (e <= result.energy_before + 1e-4 * alpha * slope) {
+      T.b.swap(trial);
+      result.energy_after = e;
+      result.step = alpha;
+      return result;
+    }
+  }
+  return result;
+}
+
+}  // namespace meshmorph::correspond

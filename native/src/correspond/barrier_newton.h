@@ -1,0 +1,56 @@
+#pragma once
+// Projected Newton on the embedding b of the common triangulation: the symmetric Dirichlet energy of
+// every face's map from its a-triangle to its b-triangle (a barrier against degenerating), plus a
+// quadratic pull of free landmark vertices toward their goals. Each vertex moves in its tangent
+// plane (sphere: then back onto the sphere; disk: in the plane, rim vertices along the circle), and a
+// step is taken only where every face stays positive by the exact orientation test, so no step
+// ever folds the embedding.
+
+#include <functional>
+#include <vector>
+
+#include <memory>
+
+#include "correspond/common_mesh.h"
+#include "correspond/symmetric_dirichlet.h"
+
+namespace meshmorph::correspond {
+
+// A vertex pulled toward a goal in the target's domain: weight * |b - goal|^2.
+struct Pull {
+  int vertex = -1;
+  Vec3 goal;
+  double weight = 0;
+};
+
+struct NewtonStep {
+  double energy_before = 0, energy_after = 0;
+  double step = 0;  // the line search's fraction of the Newton step; 0: no progress possible
+};
+
+class BarrierNewton {
+ public:
+  // @param[in] reference  per vertex of T: the positions whose triangles the energy compares T.b's with
+  //                       (T.a for the map's distortion, or T.b itself for one step of a larger motion)
+  // @param[in] held       per vertex: 1 where it does not move (a landmark that arrived)
+  BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held);
+  ~BarrierNewton();
+
+  // The energy of an embedding of T (+infinity when a face has no area).
+  double energy(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls) const;
+  // One damped Newton step on T.b.
+  NewtonStep step(CommonMesh& T, const std::vector<Pull>& pulls) const;
+  // The reference's total area (of its flat triangles).
+  double reference_area() const { return reference_area_; }
+
+ private:
+  std::vector<int> dof_;    // first unknown of each vertex, -1 for a vertex that holds still
+  std::vector<char> dofs_;  // 0, 1 (rim) or 2 unknowns per vertex
+  int unknowns_ = 0;
+  double reference_area_ = 0;
+  std::vector<ReferenceTriangle> references_;
+  struct Solver;
+  std::unique_ptr<Solver> solver_;  // the factorization's symbolic part, kept across steps
+};
+
+}  // namespace meshmorph::correspond

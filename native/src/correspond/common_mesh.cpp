@@ -1,0 +1,152 @@
+#include "correspond/common_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/edge_key.h"
+#include "detail/orientation.h"
+
+namespace meshmorph::correspond {
+
+EdgeFaces::EdgeFaces(const std::vector<Face>& faces) {
+  faces_.reserve(3 * faces.size() / 2 + 1);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) set(faces[f][k], faces[f][(k + 1) % 3], -1, static_cast<int>(f));
+}
+
+std::array<int, 2> EdgeFaces::of(int u, int v) const {
+  const auto it = faces_.find(detail::edge_key(u, v));
+  return it == faces_.end() ? std::array<int, 2>{-1, -1} : it->second;
+}
+
+void EdgeFaces::set(int u, int v, int old_face, int new_face) {
+  auto [it, inserted] = faces_.try_emplace(detail::edge_key(u, v), std::array<int, 2>{-1, -1});
+  auto& pair = it->second;
+  if (pair[0] == old_face) pair[0] = new_face;
+  else if (pair[1] == old_face) pair[1] = new_face;
+  if (pair[0] == -1 && pair[1] == -1) faces_.erase(it);
+}
+
+Vec3 domain_midpoint(bool sphere, bool rim_edge, const Vec3& p, const Vec3& q) {
+  Vec3 m = 0.5 * (p + q);
+  if (sphere || rim_edge) m.normalize();
+  return m;
+}
+
+int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
+  return split_edge_at(T, edges, u, v, domain_midpoint(T.sphere, rim_edge, T.a[u], T.a[v]),
+                       domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]), 0.5 * (T.x0[u] + T.x0[v]));
+}
+
+int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b, const Vec3& x0) {
+  const int m = T.vertices();
+  T.a.push_back(a);
+  T.b.push_back(b);
+  T.x0.push_back(x0);
+  T.rim.push_back(0);
+  const Face face = T.faces[f];
+  const int g = static_cast<int>(T.faces.size()), h = g + 1;
+  T.faces[f] = {face[0], face[1], m};
+  T.faces.push_back({face[1], face[2], m});
+  T.faces.push_back({face[2], face[0], m});
+  if (!T.home.empty()) T.home.insert(T.home.end(), {T.home[f], T.home[f]});
+  edges.set(face[1], face[2], f, g);
+  edges.set(face[2], face[0], f, h);
+  edges.set(face[0], m, -1, f);
+  edges.set(face[1], m, -1, f);
+  edges.set(face[1], m, -1, g);
+  edges.set(face[2], m, -1, g);
+  edges.set(face[2], m, -1, h);
+  edges.set(face[0], m, -1, h);
+  return m;
+}
+
+int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_pos, const Vec3& b_pos,
+                  const Vec3& x0_pos) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
+  const int m = T.vertices();
+  T.a.push_back(a_pos);
+  T.b.push_back(b_pos);
+  T.x0.push_back(x0_pos);
+  T.rim.push_back(rim_edge);
+  for (const int f : sides) {
+    if (f < 0) continue;
+    Face& face = T.faces[f];
+    int k = 0;  // the corner where the edge starts, in this face's own direction
+    while (!((face[k] == u && face[(k + 1) % 3] == v) || (face[k] == v && face[(k + 1) % 3] == u))) ++k;
+    const int p = face[k], q = face[(k + 1) % 3], w = face[(k + 2) % 3];
+    const int g = static_cast<int>(T.faces.size());
+    face = {p, m, w};
+    T.faces.push_back({m, q, w});
+    if (!T.home.empty()) T.home.push_back(T.home[f]);
+    edges.set(p, q, f, -1);
+    edges.set(p, m, -1, f);
+    edges.set(m, w, -1, f);
+    edges.set(m, q, -1, g);
+    edges.set(m, w, -1, g);
+    edges.set(q, w, f, g);
+  }
+  return m;
+}
+
+namespace {
+
+double smallest_angle(const Vec3& p, const Vec3& q, const Vec3& r) {
+  const auto angle = [](const Vec3& o, const Vec3& x, const Vec3& y) {
+    return std::acos(std::clamp((x - o).normalized().dot((y - o).normalized()), -1.0, 1.0));
+  };
+  return std::min({angle(p, q, r), angle(q, r, p), angle(r, p, q)});
+}
+
+}  // namespace
+
+int flip_slivers(CommonMesh& T, double below_degrees) {
+  const double below = below_degrees * M_PI / 180;
+  int flips = 0;
+  EdgeFaces edges(T.faces);
+  for (std::size_t f = 0; f < T.faces.size(); ++f) {
+    const Face face = T.faces[f];
+    if (smallest_angle(T.a[face[0]], T.a[face[1]], T.a[face[2]]) >= below) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = face[k], v = face[(k + 1) % 3], w = face[(k + 2) % 3];
+      const auto sides = edges.of(u, v);
+      const int g = sides[0] == static_cast<int>(f) ? sides[1] : sides[0];
+      if (g < 0 || T.home[g] != T.home[f]) continue;
+      int x = -1;
+      for (const int c : T.faces[g])
+        if (c != u && c != v) x = c;
+      if (x < 0 || x == w || edges.of(w, x)[0] >= 0 || edges.of(w, x)[1] >= 0) continue;
+      const Face f1{w, u, x}, f2{w, x, v};
+      bool ok = true;
+      for (const auto* P : {&T.a, &T.b})
+        for (const Face& n : {f1, f2})
+          ok = ok && detail::positive(T.sphere, (*P)[n[0]], (*P)[n[1]], (*P)[n[2]]);
+      if (!ok) continue;
+      const double before = std::min(smallest_angle(T.a[u], T.a[v], T.a[w]), smallest_angle(T.a[v], T.a[u], T.a[x]));
+      const double after = std::min(smallest_angle(T.a[w], T.a[u], T.a[x]), smallest_angle(T.a[w], T.a[x], T.a[v]));
+      if (after <= before) continue;
+      T.faces[f] = f1;
+      T.faces[g] = f2;
+      edges.set(u, v, static_cast<int>(f), -1);
+      edges.set(u, v, g, -1);
+      edges.set(w, x, -1, static_cast<int>(f));
+      edges.set(w, x, -1, g);
+      edges.set(u, x, g, static_cast<int>(f));
+      edges.set(v, w, static_cast<int>(f), g);
+      ++flips;
+      break;
+    }
+  }
+  return flips;
+}
+
+bool all_positive(const CommonMesh& T, const std::vector<Vec3>& P) {
+  for (const Face& f : T.faces)
+    if (!detail::positive(T.sphere, P[f[0]], P[f[1]], P[f[2]])) return false;
+  return true;
+}
+
+}  // namespace meshmorph::correspond

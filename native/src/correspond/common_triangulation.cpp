@@ -1,0 +1,133 @@
+#include "meshmorph/correspond/common_triangulation.h"
+
+#include <Eigen/Geometry>
+
+#include <chrono>
+#include <cmath>
+
+#include "correspond/approximation_phase.h"
+#include "correspond/coarse_domain.h"
+#include "correspond/landmark_phase.h"
+#include "detail/best_rotation.h"
+#include "meshmorph/error.h"
+#include "meshmorph/morph/check_pairs.h"
+#include "meshmorph/parameterize/sphere_validity.h"
+
+namespace meshmorph {
+namespace {
+
+using correspond::CommonMesh;
+using correspond::Landmark;
+using correspond::Vec3;
+using Clock = std::chrono::steady_clock;
+
+double diagonal(const VerticesRef& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+
+MatrixX3d rows_of(const std::vector<Vec3>& points) {
+  MatrixX3d M(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  return M;
+}
+
+// Fold-free: every face positive by the exact test and, on the sphere, covering it once.
+bool certified(const CommonMesh& T, const std::vector<Vec3>& embedding, const MatrixX3i& F) {
+  if (!correspond::all_positive(T, embedding)) return false;
+  if (!T.sphere) return true;
+  return std::abs(check_sphere_embedding(rows_of(embedding), F).total_signed_area - 4 * M_PI) < 1e-6;
+}
+
+// The coarse triangulation with the source's landmarks as vertices; its target embedding the source's
+// domain turned toward the target's landmarks (a rotation folds nothing).
+CommonMesh initial_triangulation(const VerticesRef& Ps, const VerticesRef& Pt, bool sphere,
+                                 const std::vector<FeaturePair>& pairs, std::vector<Landmark>& landmarks) {
+  CommonMesh T = correspond::coarse_domain(sphere);
+  std::vector<Vec3> sources;
+  for (const FeaturePair& p : pairs) sources.push_back(Ps.row(p.source).transpose());
+  const std::vector<int> vertices = correspond::insert_points(T, sources);
+  Eigen::MatrixX3d A(static_cast<Eigen::Index>(pairs.size()), 3), B(static_cast<Eigen::Index>(pairs.size()), 3);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    A.row(static_cast<Eigen::Index>(k)) = Ps.row(pairs[k].source);
+    B.row(static_cast<Eigen::Index>(k)) = Pt.row(pairs[k].target);
+  }
+  const Eigen::Matrix3d R = detail::best_rotation(A, B, sphere);
+  for (int i = 0; i < T.vertices(); ++i) T.b[i] = sphere ? Vec3((R * T.a[i]).normalized()) : Vec3(R * T.a[i]);
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    landmarks.push_back({vertices[k], Pt.row(pairs[k].target).transpose(), false});
+  return T;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const CommonTriangulationReport& r) {
+  const auto phase = [](const CorrespondPhaseReport& p) {
+    return nlohmann::json{{"iterations", p.iterations},        {"edge_splits", p.edge_splits},
+                          {"weight_raises", p.weight_raises},  {"landmark_error", p.landmark_error},
+                          {"distortion", p.energy},            {"seconds", p.seconds}};
+  };
+  const ApproximationReport& a = r.approximation;
+  return {{"landmarks", phase(r.landmarks)},
+          {"distortion", phase(r.distortion)},
+          {"approximation",
+           {{"rounds", a.rounds},
+            {"edge_splits", a.edge_splits},
+            {"source_max_error_percent", a.source_max_error},
+            {"target_max_error_percent", a.max_error_percent},
+            {"faces_over", a.faces_over},
+            {"source_faces_facing_against", a.source_faces_facing_against},
+            {"target_faces_facing_against", a.faces_facing_against},
+            {"capped", a.capped},
+            {"seconds", a.seconds}}},
+          {"vertex_cap", r.vertex_cap},
+          {"fold_free", {{"source_domain", r.fold_free_source}, {"target_domain", r.fold_free_target}}},
+          {"seconds", r.seconds}};
+}
+
+CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
+                                               const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& Pt,
+                                               WarpDomain domain, const std::vector<FeaturePair>& pairs,
+                                               const CommonTriangulationOptions& options) {
+  const auto start = Clock::now();
+  const bool sphere = domain == WarpDomain::kSphere;
+  CommonTriangulation result;
+  CommonTriangulationReport& report = result.report;
+  report.vertex_cap = options.max_vertices > 0 ? options.max_vertices
+                                               : static_cast<int>(2 * (Vs.rows() + Vt.rows()) + 20000);
+  std::vector<std::string> names;
+  for (std::size_t k = 0; k < pairs.size(); ++k) names.push_back(pair_label(pairs, k));
+
+  std::vector<Landmark> landmarks;
+  CommonMesh T = initial_triangulation(Ps, Pt, sphere, pairs, landmarks);
+  report.landmarks = correspond::pull_landmarks(T, landmarks, names, options.keep_going);
+  report.distortion = correspond::relax_distortion(T, landmarks, options.keep_going);
+
+  const correspond::InputMap source(Vs, Ps, Fs, sphere), target(Vt, Pt, Ft, sphere);
+  correspond::Lifting on_source, on_target;
+  const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;
+  report.approximation = correspond::refine_onto_both(
+      T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
+      report.vertex_cap, on_source, on_target, options.keep_going);
+  report.approximation.source_max_error /= source_unit;
+  report.approximation.max_error_percent /= target_unit;
+
+  result.F.resize(static_cast<Eigen::Index>(T.faces.size()), 3);
+  for (std::size_t f = 0; f < T.faces.size(); ++f)
+    result.F.row(static_cast<Eigen::Index>(f)) << T.faces[f][0], T.faces[f][1], T.faces[f][2];
+  result.source = rows_of(on_source.x);
+  result.target = rows_of(on_target.x);
+  // The landmarks land exactly on the feature vertices at both ends.
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    result.source.row(landmarks[k].vertex) = Vs.row(pairs[k].source);
+    result.target.row(landmarks[k].vertex) = Vt.row(pairs[k].target);
+  }
+  result.source_domain = rows_of(T.a);
+  result.target_domain = rows_of(T.b);
+  report.fold_free_source = certified(T, T.a, result.F);
+  report.fold_free_target = certified(T, T.b, result.F);
+  MESHMORPH_REQUIRE(report.fold_free_source && report.fold_free_target, Error,
+                    "internal: the common triangulation folded in the ",
+                    report.fold_free_source ? "target's" : "source's", " domain");
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace meshmorph

@@ -1,0 +1,206 @@
+#include "correspond/landmark_phase.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "correspond/symmetric_dirichlet.h"
+#include "detail/orientation.h"
+#include "meshmorph/error.h"
+#include "meshmorph/warp/rbf_interpolant.h"
+
+namespace meshmorph::correspond {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void check_cancel(const KeepGoing& keep_going) {
+  if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+}
+
+double largest_gap(const CommonMesh& T, const std::vector<Landmark>& landmarks) {
+  double gap = 0;
+  for (const Landmark& l : landmarks)
+    if (!l.fixed) gap = std::max(gap, (T.b[l.vertex] - l.goal).norm());
+  return gap;
+}
+
+std::vector<std::vector<int>> faces_around(const CommonMesh& T) {
+  std::vector<std::vector<int>> around(static_cast<std::size_t>(T.vertices()));
+  for (std::size_t f = 0; f < T.faces.size(); ++f)
+    for (const int v : T.faces[f]) around[v].push_back(static_cast<int>(f));
+  return around;
+}
+
+// Puts a landmark exactly on its goal where it is already close and its faces stay positive there.
+bool try_snap(CommonMesh& T, Landmark& l, const std::vector<int>& ring) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const int f : ring)
+    for (const int v : T.faces[f])
+      if (v != l.vertex) shortest = std::min(shortest, (T.b[v] - T.b[l.vertex]).norm());
+  if ((T.b[l.vertex] - l.goal).norm() > 0.25 * shortest) return false;
+  const Vec3 before = T.b[l.vertex];
+  T.b[l.vertex] = l.goal;
+  for (const int f : ring) {
+    const Face& face = T.faces[f];
+    if (!detail::positive(T.sphere, T.b[face[0]], T.b[face[1]], T.b[face[2]])) {
+      T.b[l.vertex] = before;
+      return false;
+    }
+  }
+  l.fixed = true;
+  return true;
+}
+
+// A point t of the way from p to q: along the great circle on the sphere, along the circle for two
+// rim points of the disk, straight inside it.
+Vec3 along(const CommonMesh& T, bool rim, const Vec3& p, const Vec3& q, double t) {
+  if (t >= 1) return q;
+  if (!T.sphere && !rim) return p + t * (q - p);
+  if (!T.sphere) {
+    const double from = std::atan2(p.y(), p.x());
+    double turn = std::atan2(q.y(), q.x()) - from;
+    turn = std::remainder(turn, 2 * M_PI);
+    return Vec3(std::cos(from + t * turn), std::sin(from + t * turn), 0);
+  }
+  const double angle = std::acos(std::clamp(p.dot(q), -1.0, 1.0));
+  if (angle < 1e-15) return q;
+  return (std::sin((1 - t) * angle) * p + std::sin(t * angle) * q) / std::sin(angle);
+}
+
+// Back into the domain: onto the sphere, or for the disk the rim onto the circle and the rest inside it.
+Vec3 into_domain(const CommonMesh& T, int i, Vec3 p) {
+  if (T.sphere) return p.normalized();
+  p.z() = 0;
+  if (T.rim[i] || p.norm() > 1) p.normalize();
+  return p;
+}
+
+// The smooth motion that takes the free landmarks to `goals`: the thesis's RBF field (CTPS C2a,
+// support radius 2), fitted to the free landmarks and to the arrived ones (which stay).
+std::vector<Vec3> proposed_motion(const CommonMesh& T, const std::vector<Landmark>& landmarks,
+                                  const std::vector<Vec3>& goals) {
+  const Eigen::Index n = static_cast<Eigen::Index>(landmarks.size());
+  MatrixX3d C(n, 3), D(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    C.row(k) = T.b[landmarks[k].vertex].transpose();
+    D.row(k) = (goals[k] - T.b[landmarks[k].vertex]).transpose();
+  }
+  MatrixX3d P(T.vertices(), 3);
+  for (int i = 0; i < T.vertices(); ++i) P.row(i) = T.b[i].transpose();
+  const MatrixX3d moved = P + fit_rbf(C, D, RadialBasis::kCtpsC2a, 2.0).evaluate(P);
+  std::vector<Vec3> out(T.b.size());
+  for (int i = 0; i < T.vertices(); ++i) out[i] = into_domain(T, i, moved.row(i).transpose());
+  for (Eigen::Index k = 0; k < n; ++k) out[landmarks[k].vertex] = goals[k];
+  return out;
+}
+
+// More freedom around a stalled landmark: every edge of the faces around it is split once.
+int split_around(CommonMesh& T, int vertex) {
+  std::set<std::pair<int, int>> edges;
+  for (std::size_t f = 0; f < T.faces.size(); ++f) {
+    const Face& face = T.faces[f];
+    if (std::find(face.begin(), face.end(), vertex) == face.end()) continue;
+    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(face[k], face[(k + 1) % 3]));
+  }
+  EdgeFaces edge_faces(T.faces);
+  for (const auto& [u, v] : edges) split_edge(T, edge_faces, u, v);
+  return static_cast<int>(edges.size());
+}
+
+}  // namespace
+
+PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, const std::vector<std::string>& names,
+                           const KeepGoing& keep_going) {
+  const auto start = Clock::now();
+  PhaseReport report;
+  // Bounds: increments, Newton steps within one, and remeshing rounds.
+  constexpr int kMaxIncrements = 400, kStepsPerIncrement = 6, kMaxRemeshing = 12;
+  constexpr double kLargestIncrement = 0.25;  // in the domain's units (chord lengths)
+  double increment = kLargestIncrement;
+  int remeshing = 0, increments = 0;
+  auto around = faces_around(T);
+  while (increments++ < kMaxIncrements) {
+    check_cancel(keep_going);
+    for (Landmark& l : landmarks)
+      if (!l.fixed) try_snap(T, l, around[l.vertex]);
+    if (std::all_of(landmarks.begin(), landmarks.end(), [](const Landmark& l) { return l.fixed; })) break;
+    const double gap = largest_gap(T, landmarks);
+    // This increment's goals: every free landmark the same fraction of its remaining way.
+    const double fraction = std::min(1.0, increment / gap);
+    std::vector<Vec3> goals;
+    for (const Landmark& l : landmarks)
+      goals.push_back(l.fixed ? l.goal : along(T, !T.sphere && T.rim[l.vertex], T.b[l.vertex], l.goal, fraction));
+    const std::vector<Vec3> proposal = proposed_motion(T, landmarks, goals);
+    CommonMesh candidate = T;
+    candidate.b = proposal;
+    if (all_positive(candidate, candidate.b)) {  // the smooth motion folds nothing: take it as it is
+      T.b = proposal;
+      ++report.iterations;
+      increment = std::min(kLargestIncrement, 2 * increment);
+      continue;
+    }
+    // Follow the motion as far as the barrier lets every face stay positive.
+    std::vector<char> held(T.b.size(), 0);
+    for (const Landmark& l : landmarks) held[l.vertex] = l.fixed;
+    const BarrierNewton solver(T, T.b, held);
+    std::vector<Pull> pulls;
+    const double weight = 1.0;  // per vertex; see the header: a mismatch d costs about d^2 in either term
+    for (int i = 0; i < T.vertices(); ++i)
+      if (!held[i]) pulls.push_back({i, proposal[i], weight});
+    for (std::size_t k = 0; k < landmarks.size(); ++k)
+      if (!landmarks[k].fixed) pulls.push_back({landmarks[k].vertex, goals[k], 1e3 * weight});
+    for (int s = 0; s < kStepsPerIncrement; ++s) {
+      const NewtonStep step = solver.step(T, pulls);
+      ++report.iterations;
+      if (step.step == 0 || step.energy_before - step.energy_after < 1e-6 * step.energy_before) break;
+    }
+    const double next_gap = largest_gap(T, landmarks);
+    if (next_gap < gap - 0.25 * std::min(increment, gap)) continue;  // fair progress
+    increment *= 0.5;
+    ++report.weight_raises;
+    if (increment > 1e-3 * kLargestIncrement) continue;
+    // The motion cannot carry the landmarks further with these triangles: give them more.
+    if (remeshing++ >= kMaxRemeshing) break;
+    for (const Landmark& l : landmarks)
+      if (!l.fixed) report.edge_splits += split_around(T, l.vertex);
+    around = faces_around(T);
+    increment = kLargestIncrement;
+  }
+  std::string late;
+  for (std::size_t k = 0; k < landmarks.size(); ++k)
+    if (!landmarks[k].fixed) late += (late.empty() ? "" : ", ") + names[k];
+  MESHMORPH_REQUIRE(late.empty(), InvalidPairsError, "the feature pairs ", late,
+                    " could not be brought together without folding the map (", report.iterations,
+                    " steps, ", report.edge_splits, " edge splits)");
+  for (const Landmark& l : landmarks) report.landmark_error = std::max(report.landmark_error, (T.b[l.vertex] - l.goal).norm());
+  const BarrierNewton measure(T, T.a, std::vector<char>(T.b.size(), 0));
+  report.energy = measure.energy(T, T.b, {}) / measure.reference_area();
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const KeepGoing& keep_going,
+                             int max_iterations) {
+  const auto start = Clock::now();
+  PhaseReport report;
+  std::vector<char> held(T.b.size(), 0);
+  for (const Landmark& l : landmarks) held[l.vertex] = 1;
+  const BarrierNewton solver(T, T.a, held);
+  while (report.iterations < max_iterations) {
+    check_cancel(keep_going);
+    const NewtonStep step = solver.step(T, {});
+    ++report.iterations;
+    if (step.step == 0 || step.energy_before - step.energy_after < 1e-4 * step.energy_before) break;
+  }
+  for (const Landmark& l : landmarks) report.landmark_error = std::max(report.landmark_error, (T.b[l.vertex] - l.goal).norm());
+  report.energy = solver.energy(T, T.b, {}) / solver.reference_area();
+  report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+}  // namespace meshmorph::correspond

@@ -1,0 +1,39 @@
+#pragma once
+// Phases 1 and 2 of the common triangulation: pull T's landmark vertices onto the target's landmark
+// positions in the target's domain, then, with the landmarks held exactly, lower the distortion.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "correspond/barrier_newton.h"
+#include "meshmorph/correspond/common_triangulation.h"
+
+namespace meshmorph::correspond {
+
+using PhaseReport = CorrespondPhaseReport;
+
+struct Landmark {
+  int vertex = -1;     // in T
+  Vec3 goal;           // its partner's position in the target's domain
+  bool fixed = false;  // arrived: held exactly at its goal from then on
+};
+
+// Called inside the loops; returning false cancels (CancelledError).
+using KeepGoing = std::function<bool()>;
+
+// Phase 1. Moves T.b until every landmark is exactly at its goal, in increments: each proposes a smooth
+// motion of the whole embedding that carries the landmarks part of the way (the thesis's RBF field),
+// and where that motion would fold, the embedding is pulled toward it under the symmetric Dirichlet
+// barrier instead (the motion as a soft goal, relative to the embedding before the increment), so it
+// bends around the fold. Edges around a landmark whose pull stalls are split. Never folds: every
+// accepted step keeps all faces positive.
+// @throws InvalidPairsError naming the pairs (by `names`) that did not arrive within the bounds
+PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, const std::vector<std::string>& names,
+                           const KeepGoing& keep_going);
+
+// Phase 2. Newton on the distortion alone, landmarks held, until it stops improving (bounded).
+PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const KeepGoing& keep_going,
+                             int max_iterations = 40);
+
+}  // namespace meshmorph::correspond
