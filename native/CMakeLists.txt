@@ -28,6 +28,8 @@ add_library(meshmorph_core STATIC
   src/metamesh/surface_distance.cpp
   src/morph/morph.cpp
   src/warp/laplacian_warp.cpp
+  src/measure/fidelity.cpp
+  src/measure/fidelity_json.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -45,6 +47,17 @@ if(_om_includes)
   target_include_directories(meshmorph_core SYSTEM PRIVATE ${_om_includes})
 endif()
 target_compile_definitions(meshmorph_core PRIVATE _USE_MATH_DEFINES)
+
+# The one source that uses CGAL (self-intersections), on its own: CGAL::CGAL's usage requirements add
+# -frounding-math, which the rest of the library should not be compiled with, and its headers are slow.
+# The library takes only CGAL's link dependencies (gmp, mpfr).
+find_package(CGAL 5.5 REQUIRED)
+add_library(meshmorph_cgal OBJECT src/measure/self_intersections.cpp)
+target_include_directories(meshmorph_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(meshmorph_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
+target_compile_options(meshmorph_cgal PRIVATE -Wall -Wextra)
+target_sources(meshmorph_core PRIVATE $<TARGET_OBJECTS:meshmorph_cgal>)
+target_link_libraries(meshmorph_core PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 
 # The command-line program.
 add_executable(meshmorph

@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libopenmesh-dev nlohmann-json3-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   googletest libgtest-dev libbenchmark-dev
-  blender libcgal-demo
+  blender libcgal-demo libcgal-dev libgmp-dev libmpfr-dev
   xvfb xauth libxtst6
 )
 

@@ -43,3 +43,9 @@ add_executable(meshmorph_bench_morph bench_morph.cpp)
 target_link_libraries(meshmorph_bench_morph PRIVATE meshmorph_bench_support meshmorph_core)
 target_compile_options(meshmorph_bench_morph PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_bench_morph PRIVATE MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# meshmorph_measure_morph METAMESH.obj INPUT.off: measure_fidelity and the self-intersections of both meshes,
+# for a morph's output against its input (see README.md). Public headers only.
+add_executable(meshmorph_measure_morph measure_morph.cpp)
+target_link_libraries(meshmorph_measure_morph PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_measure_morph PRIVATE -Wall -Wextra)

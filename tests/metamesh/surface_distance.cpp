@@ -1,5 +1,5 @@
 // Tests of meshmorph/metamesh/surface_distance.h: the grid search agrees with a brute-force scan and
-// with the distance to each face, `within` with the distance, and the Hausdorff distance is zero for
+// with the distance to each face, the closest point lies on the face it names, `within` with the distance, and the Hausdorff distance is zero for
 // a surface against itself.
 
 #include "meshmorph/metamesh/surface_distance.h"
@@ -73,6 +73,29 @@ TEST(SurfaceDistance, GridSearchOnARealMeshAgreesWithEveryFace) {
     }
     EXPECT_NEAR(field(p), face_by_face_distance(p, cow), 1e-12) << "point " << i;
   }
+}
+
+TEST(SurfaceDistance, ClosestPointLiesOnItsFaceAtTheDistance) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SurfaceDistanceField field(cow.V, cow.F);
+  const double diagonal = (cow.V.colwise().maxCoeff() - cow.V.colwise().minCoeff()).norm();
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p = cow.V.row(i * 13).transpose() + 0.05 * diagonal * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const ClosestPoint c = field.closest(p);
+    ASSERT_GE(c.face, 0);
+    ASSERT_LT(c.face, cow.F.rows());
+    MatrixX3d corners(3, 3);
+    for (int k = 0; k < 3; ++k) corners.row(k) = cow.V.row(cow.F(c.face, k));
+    // The point is on the face it names, at the distance from p to that face, which is the surface's.
+    EXPECT_LT(distance_to_surface(c.point.transpose(), corners, one).max, 1e-12 * diagonal) << "point " << i;
+    EXPECT_NEAR((c.point - p).norm(), c.distance, 1e-12 * diagonal);
+    EXPECT_NEAR(distance_to_surface(p.transpose(), corners, one).max, c.distance, 1e-12 * diagonal);
+    EXPECT_EQ(c.distance, field(p));
+  }
+  EXPECT_EQ(SurfaceDistanceField(cow.V, MatrixX3i(0, 3)).closest(Eigen::Vector3d::Zero()).face, -1);
 }
 
 TEST(SurfaceDistance, WithinAgreesWithTheDistance) {

@@ -42,16 +42,23 @@ class TriangleGrid {
   }
 
   // Rings of cells around p until one holds a face; a closer face then overlaps the box of that
-  // distance around p, whose cells the rings have not all covered.
-  double distance(const Vec3& p) const {
+  // distance around p, whose cells the rings have not all covered. Ties go to the lowest face index,
+  // so the face found does not depend on the order of a cell's list.
+  ClosestPoint closest(const Vec3& p) const {
     const auto c = cell_of(p);
     double best = std::numeric_limits<double>::infinity();
+    ClosestPoint found;
     auto visit = [&](int x, int y, int z) {
       const auto it = cells_.find(key(x, y, z));
       if (it == cells_.end()) return;
       for (const int f : it->second) {
         const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
-        best = std::min(best, (q - p).squaredNorm());
+        const double d = (q - p).squaredNorm();
+        if (d < best || (d == best && f < found.face)) {
+          best = d;
+          found.point = q;
+          found.face = f;
+        }
       }
     };
     auto ring = [&](int x, int y, int z) { return std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}); };
@@ -70,7 +77,8 @@ class TriangleGrid {
             if (ring(x, y, z) > r) visit(x, y, z);
       break;
     }
-    return std::sqrt(best);
+    found.distance = std::sqrt(best);
+    return found;
   }
 
   bool within(const Vec3& p, double radius) const {
@@ -127,8 +135,10 @@ SurfaceDistanceField::~SurfaceDistanceField() = default;
 SurfaceDistanceField::SurfaceDistanceField(SurfaceDistanceField&&) noexcept = default;
 SurfaceDistanceField& SurfaceDistanceField::operator=(SurfaceDistanceField&&) noexcept = default;
 
-double SurfaceDistanceField::operator()(const Vec3& p) const {
-  return F_.rows() > 0 ? grid_->faces.distance(p) : std::numeric_limits<double>::infinity();
+double SurfaceDistanceField::operator()(const Vec3& p) const { return closest(p).distance; }
+
+ClosestPoint SurfaceDistanceField::closest(const Vec3& p) const {
+  return F_.rows() > 0 ? grid_->faces.closest(p) : ClosestPoint{};
 }
 
 bool SurfaceDistanceField::within(const Vec3& p, double radius) const {

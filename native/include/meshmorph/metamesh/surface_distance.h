@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <memory>
 
 #include <Eigen/Core>
@@ -14,6 +15,15 @@ struct SurfaceDistance {
   double mean = 0;
 };
 
+// The point of a surface closest to a query point, and the face it lies on (on a shared edge or
+// corner, one of the faces there: the lowest-numbered among exact ties). face is -1 and distance
+// infinite on a surface without faces.
+struct ClosestPoint {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  int face = -1;
+  double distance = std::numeric_limits<double>::infinity();
+};
+
 // Distances from points to one triangle mesh's surface, many times: the grid over the faces is built once.
 class SurfaceDistanceField {
  public:
@@ -25,6 +35,8 @@ class SurfaceDistanceField {
 
   // The distance from p to the closest point of any face.
   double operator()(const Eigen::Vector3d& p) const;
+  // The closest point of any face to p, with its face.
+  ClosestPoint closest(const Eigen::Vector3d& p) const;
   // Whether some face comes within `radius` of p: searches only the cells that close, and stops at
   // the first such face, so it is much cheaper than the distance where the answer is yes.
   bool within(const Eigen::Vector3d& p, double radius) const;
