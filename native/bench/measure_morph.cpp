@@ -21,7 +21,8 @@
 
 namespace {
 
-constexpr const char* kUsage = "usage: meshmorph_measure_morph METAMESH.obj INPUT.off [--samples N] [--seed S] [--json]";
+constexpr const char* kUsage =
+    "usage: meshmorph_measure_morph METAMESH.obj INPUT.off [--samples N] [--seed S] [--json]";
 
 [[noreturn]] void usage_error(const std::string& message) {
   std::cerr << "meshmorph_measure_morph: " << message << "\n" << kUsage << "\n";
@@ -82,10 +83,11 @@ void print_for_a_person(const Arguments& a, const nlohmann::json& j) {
   std::printf("samples: %zu on the metamesh, %zu on the input (vertices + %zu random each, seed %llu)\n",
               f["metamesh_samples"].get<std::size_t>(), f["input_samples"].get<std::size_t>(), a.options.samples,
               static_cast<unsigned long long>(a.options.seed));
-  std::printf("distance, %% of the input's diagonal: hausdorff %.4f  mean %.4f  metamesh->input %.4f  "
-              "input->metamesh %.4f\n",
-              f["hausdorff_percent"].get<double>(), f["mean_percent"].get<double>(),
-              f["metamesh_to_input_percent"].get<double>(), f["input_to_metamesh_percent"].get<double>());
+  std::printf(
+      "distance, %% of the input's diagonal: hausdorff %.4f  mean %.4f  metamesh->input %.4f  "
+      "input->metamesh %.4f\n",
+      f["hausdorff_percent"].get<double>(), f["mean_percent"].get<double>(),
+      f["metamesh_to_input_percent"].get<double>(), f["input_to_metamesh_percent"].get<double>());
   std::printf("faces facing against the input: %zu   degenerate: %zu   area ratio: %.5f\n",
               f["facing_against"].get<std::size_t>(), f["degenerate_faces"].get<std::size_t>(),
               f["area_ratio"].get<double>());
@@ -93,7 +95,8 @@ void print_for_a_person(const Arguments& a, const nlohmann::json& j) {
   for (const auto& bin : f["min_angle_histogram"])
     std::printf("  [%g,%g) %zu", bin["from"].get<double>(), bin["to"].get<double>(), bin["faces"].get<std::size_t>());
   std::printf("\nself-intersecting face pairs: metamesh %zu, input %zu\n",
-              j["self_intersections"]["metamesh"].get<std::size_t>(), j["self_intersections"]["input"].get<std::size_t>());
+              j["self_intersections"]["metamesh"].get<std::size_t>(),
+              j["self_intersections"]["input"].get<std::size_t>());
   std::printf("seconds: fidelity %.3f, self-intersections %.3f (metamesh) + %.3f (input)\n",
               j["seconds"]["fidelity"].get<double>(), j["seconds"]["self_intersections_metamesh"].get<double>(),
               j["seconds"]["self_intersections_input"].get<double>());
@@ -109,16 +112,20 @@ int main(int argc, char** argv) {
     meshmorph::Fidelity fidelity;
     std::size_t crossings_metamesh = 0, crossings_input = 0;
     using meshmorph::bench::seconds;
-    const double fidelity_s = seconds([&] { fidelity = meshmorph::measure_fidelity(metamesh.V, metamesh.F, input.V, input.F, a.options); });
-    const double metamesh_s = seconds([&] { crossings_metamesh = meshmorph::count_self_intersections(metamesh.V, metamesh.F); });
+    const double fidelity_s =
+        seconds([&] { fidelity = meshmorph::measure_fidelity(metamesh.V, metamesh.F, input.V, input.F, a.options); });
+    const double metamesh_s =
+        seconds([&] { crossings_metamesh = meshmorph::count_self_intersections(metamesh.V, metamesh.F); });
     const double input_s = seconds([&] { crossings_input = meshmorph::count_self_intersections(input.V, input.F); });
-    const nlohmann::json j = {
-        {"metamesh", a.metamesh},
-        {"input", a.input},
-        {"seed", a.options.seed},
-        {"fidelity", meshmorph::to_json(fidelity)},
-        {"self_intersections", {{"metamesh", crossings_metamesh}, {"input", crossings_input}}},
-        {"seconds", {{"fidelity", fidelity_s}, {"self_intersections_metamesh", metamesh_s}, {"self_intersections_input", input_s}}}};
+    const nlohmann::json j = {{"metamesh", a.metamesh},
+                              {"input", a.input},
+                              {"seed", a.options.seed},
+                              {"fidelity", meshmorph::to_json(fidelity)},
+                              {"self_intersections", {{"metamesh", crossings_metamesh}, {"input", crossings_input}}},
+                              {"seconds",
+                               {{"fidelity", fidelity_s},
+                                {"self_intersections_metamesh", metamesh_s},
+                                {"self_intersections_input", input_s}}}};
     if (a.json)
       std::cout << j.dump(2) << "\n";
     else

@@ -59,8 +59,8 @@ TEST(SelfIntersections, NeedleThroughAnIcosahedronCrossesTwoFacesThreeTimesEach)
 TEST(SelfIntersections, InterpenetratingSpheresCrossTheSameInEitherOrder) {
   const TriangleMesh a = test::icosphere(2);
   TriangleMesh b = a;
-  b.V = (b.V * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix().transpose())
-            .rowwise() + Eigen::RowVector3d(0.9, 0.2, 0.1);
+  b.V = (b.V * Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix().transpose()).rowwise() +
+        Eigen::RowVector3d(0.9, 0.2, 0.1);
   const TriangleMesh ab = test::concatenate(a, b), ba = test::concatenate(b, a);
   const std::size_t count = count_self_intersections(ab.V, ab.F);
   EXPECT_GT(count, 20u);  // the crossing circle runs through dozens of the 320 faces of each

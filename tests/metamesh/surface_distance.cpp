@@ -1,6 +1,6 @@
 // Tests of meshmorph/metamesh/surface_distance.h: the grid search agrees with a brute-force scan and
-// with the distance to each face, the closest point lies on the face it names, `within` with the distance, and the Hausdorff distance is zero for
-// a surface against itself.
+// with the distance to each face, the closest point lies on the face it names, `within` agrees with the
+// distance, and the Hausdorff distance is zero for a surface against itself.
 
 #include "meshmorph/metamesh/surface_distance.h"
 

@@ -47,15 +47,17 @@ double unit_random(std::mt19937_64& rng) { return static_cast<double>(rng() >> 1
 MatrixX3d surface_samples(const VerticesRef& V, const FacesRef& F, std::size_t count, std::uint64_t seed) {
   std::vector<double> cumulative(static_cast<std::size_t>(F.rows()));
   double total = 0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) cumulative[static_cast<std::size_t>(f)] = total += doubled_area_vector(V, F, f).norm();
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    total += doubled_area_vector(V, F, f).norm();
+    cumulative[static_cast<std::size_t>(f)] = total;
+  }
   MatrixX3d S(V.rows() + static_cast<Eigen::Index>(count), 3);
   S.topRows(V.rows()) = V;
   std::mt19937_64 rng(seed);
   for (std::size_t i = 0; i < count; ++i) {
     const double pick = unit_random(rng) * total;
-    const auto f = static_cast<Eigen::Index>(
-        std::min<std::ptrdiff_t>(std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin(),
-                                 F.rows() - 1));
+    const auto f = static_cast<Eigen::Index>(std::min<std::ptrdiff_t>(
+        std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin(), F.rows() - 1));
     const double r = std::sqrt(unit_random(rng)), s = unit_random(rng);
     const Vec3 p = (1 - r) * corner(V, F, f, 0) + r * (1 - s) * corner(V, F, f, 1) + r * s * corner(V, F, f, 2);
     S.row(V.rows() + static_cast<Eigen::Index>(i)) = p.transpose();
@@ -67,7 +69,8 @@ MatrixX3d surface_samples(const VerticesRef& V, const FacesRef& F, std::size_t c
 // depend on how the loop is split over threads.
 std::vector<double> distances(const MatrixX3d& samples, const SurfaceDistanceField& surface) {
   std::vector<double> d(static_cast<std::size_t>(samples.rows()));
-  detail::parallel_for(d.size(), [&](std::size_t i) { d[i] = surface(samples.row(static_cast<Eigen::Index>(i)).transpose()); });
+  detail::parallel_for(d.size(),
+                       [&](std::size_t i) { d[i] = surface(samples.row(static_cast<Eigen::Index>(i)).transpose()); });
   return d;
 }
 
