@@ -28,6 +28,10 @@ add_library(meshmorph_core STATIC
   src/metamesh/surface_distance.cpp
   src/morph/morph.cpp
   src/warp/laplacian_warp.cpp
+  src/interpolate/face_rotations.cpp
+  src/interpolate/spd_solver.cpp
+  src/interpolate/shape_interpolation.cpp
+  src/interpolate/signed_volume.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
@@ -45,6 +49,15 @@ if(_om_includes)
   target_include_directories(meshmorph_core SYSTEM PRIVATE ${_om_includes})
 endif()
 target_compile_definitions(meshmorph_core PRIVATE _USE_MATH_DEFINES)
+# CHOLMOD (libsuitesparse-dev) for the shape interpolation's factorization when it is there; Eigen's
+# SimplicialLDLT otherwise (see shape_interpolation.h).
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(meshmorph_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(meshmorph_core PRIVATE ${CHOLMOD_LIBRARY})
+  target_compile_definitions(meshmorph_core PRIVATE MESHMORPH_HAVE_CHOLMOD)
+endif()
 
 # The command-line program.
 add_executable(meshmorph

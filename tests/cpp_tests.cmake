@@ -17,6 +17,8 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/pseudo_metamesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/surface_distance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/morph_disk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/interpolate/shape_interpolation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/interpolate/signed_volume.cpp
 )
 target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)

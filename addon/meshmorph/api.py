@@ -210,3 +210,44 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
                          as_vertices(target_vertices, "target_vertices"), as_faces(target_faces, "target_faces"),
                          as_pairs(pairs), basis, float(support_radius), int(steps), float(max_error_percent),
                          bool(stages), progress)
+
+
+INTERPOLATION_METHODS = ("arap", "linear")
+
+
+def interpolate(faces, source, target, ts, method: str = "arap", rotation_hint=None,
+                progress: Optional[Progress] = None) -> list:
+    """In-betweens of one mesh in two shapes (e.g. morph()'s 'source' and 'target' with its 'faces').
+
+    Returns one (N, 3) array per t of ts: exactly source at t = 0 and target at t = 1. 'linear' is
+    (1 - t) * source + t * target, which shrinks turning parts; 'arap' interpolates each face's rotation
+    and stretch and fits the vertices to them (one factorization, then one solve per t, with the GIL
+    released), keeping the centroid on the linear blend. rotation_hint (axis * radians) picks the turn
+    for a rigid rotation the two ends cannot tell apart (270 degrees from -90; by default the shorter); progress(fraction) is
+    called during the factorization, and returning False cancels (CancelledError).
+    """
+    if method not in INTERPOLATION_METHODS:
+        raise ValueError(f"unknown interpolation method {method!r}; choose one of {', '.join(INTERPOLATION_METHODS)}")
+    faces = as_faces(faces)
+    source = as_vertices(source, "source")
+    target = as_vertices(target, "target")
+    if source.shape != target.shape:
+        raise ValueError(f"source and target must have the same shape, not {source.shape} and {target.shape}")
+    if faces.size and (faces.min() < 0 or faces.max() >= len(source)):
+        raise ValueError(f"faces refer to vertices outside 0..{len(source) - 1}")
+    ts = [float(t) for t in np.atleast_1d(np.asarray(ts, dtype=np.float64))]
+    hint = None if rotation_hint is None else np.asarray(rotation_hint, dtype=np.float64)
+    if hint is not None and hint.shape != (3,):
+        raise ValueError(f"rotation_hint must be 3 numbers (axis * angle), not shape {hint.shape}")
+    if method == "linear":
+        return [source.copy() if t == 0 else target.copy() if t == 1 else (1 - t) * source + t * target for t in ts]
+    if hint is None:
+        interpolator = _native.ArapInterpolator(faces, source, target, progress=progress)
+    else:
+        interpolator = _native.ArapInterpolator(faces, source, target, hint, progress)
+    return [interpolator.at(t) for t in ts]
+
+
+def signed_volume(vertices, faces) -> float:
+    """The volume a closed, outward-oriented mesh encloses (negative when its faces point inward)."""
+    return _native.signed_volume(as_vertices(vertices), as_faces(faces))

@@ -17,6 +17,7 @@ pybind11_add_module(_meshmorph NO_EXTRAS  # no LTO: its serial-compilation note 
   bind_warp.cpp
   bind_metamesh.cpp
   bind_morph.cpp
+  bind_interpolate.cpp
 )
 target_link_libraries(_meshmorph PRIVATE meshmorph_core)
 target_compile_options(_meshmorph PRIVATE -Wall -Wextra)

@@ -15,6 +15,7 @@ void bind_parameterize(pybind11::module_& m);
 void bind_warp(pybind11::module_& m);
 void bind_metamesh(pybind11::module_& m);
 void bind_morph(pybind11::module_& m);
+void bind_interpolate(pybind11::module_& m);
 
 // Library reports are JSON; Python sees the same fields as plain dicts and lists.
 pybind11::object to_python(const nlohmann::json& value);

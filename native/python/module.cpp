@@ -27,4 +27,5 @@ PYBIND11_MODULE(_meshmorph, m) {
   meshmorph::python::bind_warp(m);
   meshmorph::python::bind_metamesh(m);
   meshmorph::python::bind_morph(m);
+  meshmorph::python::bind_interpolate(m);
 }

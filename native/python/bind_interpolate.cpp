@@ -1,0 +1,48 @@
+#include <pybind11/eigen.h>
+#include <pybind11/functional.h>
+
+#include "bindings.h"
+#include "meshmorph/error.h"
+#include "meshmorph/interpolate/shape_interpolation.h"
+#include "meshmorph/interpolate/signed_volume.h"
+#include "progress.h"
+
+namespace py = pybind11;
+
+namespace meshmorph::python {
+
+void bind_interpolate(py::module_& m) {
+  py::enum_<PoissonSolver>(m, "PoissonSolver")
+      .value("SIMPLICIAL_LDLT", PoissonSolver::kSimplicialLDLT)
+      .value("CHOLMOD", PoissonSolver::kCholmod);
+
+  py::class_<ArapInterpolator>(m, "ArapInterpolator",
+                               "As-rigid-as-possible in-betweens of one mesh in two shapes: factorized once, "
+                               "at(t) per frame.")
+      .def(py::init([](const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
+                       const Eigen::Vector3d& rotation_hint, py::object progress) {
+             PythonProgress relay(std::move(progress));
+             ArapInterpolationOptions options;
+             options.rotation_hint = rotation_hint;
+             options.progress = relay.as_function<>();
+             try {
+               py::gil_scoped_release release;
+               return std::make_unique<ArapInterpolator>(F, source, target, options);
+             } catch (const CancelledError&) {
+               relay.rethrow_if_raised();  // an exception from the callback wins over the plain cancel
+               throw;
+             }
+           }),
+           py::arg("F"), py::arg("source"), py::arg("target"), py::arg("rotation_hint") = ArapInterpolationOptions{}.rotation_hint,
+           py::arg("progress") = py::none())
+      .def("at", &ArapInterpolator::at, py::arg("t"), py::call_guard<py::gil_scoped_release>(),
+           "#V by 3 positions at t (the inputs themselves at 0 and 1).")
+      .def_property_readonly("solver", &ArapInterpolator::solver)
+      .def_property_readonly("factorization_seconds", &ArapInterpolator::factorization_seconds)
+      .def_property_readonly("degenerate_faces", &ArapInterpolator::degenerate_faces);
+
+  m.def("signed_volume", &signed_volume, py::arg("V"), py::arg("F"), py::call_guard<py::gil_scoped_release>(),
+        "Volume enclosed by a closed, consistently oriented mesh (positive when faces point outward).");
+}
+
+}  // namespace meshmorph::python

@@ -1,0 +1,71 @@
+"""api.interpolate: ends exact, a rigid turn stays rigid under 'arap' while 'linear' shrinks, bad input
+raises ValueError before any native work, cancel raises CancelledError."""
+
+import numpy as np
+import pytest
+
+from conftest import grid_disk, icosphere
+from meshmorph import api
+
+
+def rotation_z(degrees):
+    a = np.radians(degrees)
+    return np.array([[np.cos(a), -np.sin(a), 0], [np.sin(a), np.cos(a), 0], [0, 0, 1]])
+
+
+def stretched_sphere():
+    V, F = icosphere(3)
+    return V * [2.0, 0.5, 0.5], F
+
+
+def test_ends_are_exact_for_both_methods():
+    V, F = stretched_sphere()
+    target = V @ rotation_z(120).T + [1, 2, 3]
+    for method in ("arap", "linear"):
+        frames = api.interpolate(F, V, target, [0, 0.5, 1], method=method)
+        assert len(frames) == 3 and all(f.shape == V.shape for f in frames)
+        assert np.array_equal(frames[0], V) and np.array_equal(frames[2], target)
+
+
+def test_rigid_turn_stays_rigid_and_keeps_volume():
+    V, F = stretched_sphere()
+    target = V @ rotation_z(90).T
+    arap, linear = (api.interpolate(F, V, target, [0.5], method=m)[0] for m in ("arap", "linear"))
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    assert np.abs(arap - V @ rotation_z(45).T).max() < 1e-6 * diagonal
+    volume = api.signed_volume(V, F)
+    assert api.signed_volume(arap, F) == pytest.approx(volume, rel=1e-3)
+    assert api.signed_volume(linear, F) < 0.75 * volume
+
+
+def test_rotation_hint_takes_the_long_way_round():
+    V, F = stretched_sphere()
+    target = V @ rotation_z(270).T
+    frame = api.interpolate(F, V, target, [0.5], rotation_hint=(0, 0, np.radians(270)))[0]
+    diagonal = np.linalg.norm(V.max(0) - V.min(0))
+    assert np.abs(frame - V @ rotation_z(135).T).max() < 1e-6 * diagonal
+
+
+def test_disk_gives_finite_frames():
+    V, F = grid_disk(8)
+    target = V.copy()
+    target[:, 2] = np.sin(np.pi * V[:, 0])
+    frames = api.interpolate(F, V, target, np.linspace(0, 1, 5))
+    assert all(np.isfinite(f).all() for f in frames)
+
+
+@pytest.mark.parametrize("faces, source, target, ts, method, word", [
+    (np.zeros((2, 4), dtype=np.int32), np.zeros((3, 3)), np.zeros((3, 3)), [0.5], "arap", "triangles"),
+    (np.array([[0, 1, 2]]), np.zeros((3, 3)), np.zeros((4, 3)), [0.5], "arap", "same shape"),
+    (np.array([[0, 1, 3]]), np.zeros((3, 3)), np.zeros((3, 3)), [0.5], "arap", "outside"),
+    (np.array([[0, 1, 2]]), np.zeros((3, 3)), np.zeros((3, 3)), [0.5], "spline", "unknown interpolation"),
+])
+def test_bad_input_raises_value_error(faces, source, target, ts, method, word):
+    with pytest.raises(ValueError, match=word):
+        api.interpolate(faces, source, target, ts, method=method)
+
+
+def test_cancel_raises_cancelled_error():
+    V, F = icosphere(2)
+    with pytest.raises(api.CancelledError):
+        api.interpolate(F, V, 2 * V, [0.5], progress=lambda fraction: False)
