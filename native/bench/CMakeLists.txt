@@ -43,3 +43,11 @@ add_executable(meshmorph_bench_morph bench_morph.cpp)
 target_link_libraries(meshmorph_bench_morph PRIVATE meshmorph_bench_support meshmorph_core)
 target_compile_options(meshmorph_bench_morph PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_bench_morph PRIVATE MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# meshmorph_bench_interpolate: linear against as-rigid-as-possible in-betweens on real morphs (volumes),
+# and the frame rate after one factorization with CHOLMOD and with SimplicialLDLT (see README.md).
+# Public headers only.
+add_executable(meshmorph_bench_interpolate bench_interpolate.cpp)
+target_link_libraries(meshmorph_bench_interpolate PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_bench_interpolate PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_interpolate PRIVATE MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
