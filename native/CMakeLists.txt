@@ -49,14 +49,20 @@ if(_om_includes)
   target_include_directories(meshmorph_core SYSTEM PRIVATE ${_om_includes})
 endif()
 target_compile_definitions(meshmorph_core PRIVATE _USE_MATH_DEFINES)
-# CHOLMOD (libsuitesparse-dev) for the shape interpolation's factorization when it is there; Eigen's
-# SimplicialLDLT otherwise (see shape_interpolation.h).
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-find_library(CHOLMOD_LIBRARY cholmod)
-if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+# CHOLMOD (libsuitesparse-dev) as the shape interpolation's solver, for comparison only: measured against
+# Eigen's SimplicialLDLT (native/bench/README.md) it factorizes 1.1-2.3x slower and solves a frame in about
+# the same time on this project's meshes, and it would bring libcholmod, BLAS, LAPACK and libgfortran into
+# the Python module that Blender loads; so SimplicialLDLT is the default and this is off.
+option(MESHMORPH_CHOLMOD "Offer SuiteSparse's CHOLMOD to the shape interpolation (PoissonSolver::kCholmod)" OFF)
+if(MESHMORPH_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+endif()
+if(MESHMORPH_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   target_include_directories(meshmorph_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(meshmorph_core PRIVATE ${CHOLMOD_LIBRARY})
-  target_compile_definitions(meshmorph_core PRIVATE MESHMORPH_HAVE_CHOLMOD)
+  # On the one source that uses it, so that switching the option rebuilds one file.
+  set_source_files_properties(src/interpolate/spd_solver.cpp PROPERTIES COMPILE_DEFINITIONS MESHMORPH_HAVE_CHOLMOD)
 endif()
 
 # The command-line program.

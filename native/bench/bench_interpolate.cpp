@@ -10,10 +10,11 @@
 // vertices (Kabsch), so that no global turn between the two files counts against the linear blend.
 // Per pair: the volume at t = 0.25, 0.5, 0.75 relative to the linear blend of the two end volumes, for
 // the linear blend and for ArapInterpolator, in the same run; the precomputation and factorization
-// seconds and the frames per second after it, with CHOLMOD and with Eigen's SimplicialLDLT.
+// seconds and the frames per second after it, with Eigen's SimplicialLDLT (the default) and, when the
+// library was built with MESHMORPH_CHOLMOD=ON, with CHOLMOD.
 // MESHMORPH_BENCH_FRAMES=DIR also writes the first pair's frames t = 0, .25, .5, .75, 1 of both methods
 // as DIR/{linear,arap}_T.obj.
-// Exit status 0 unless a morph fails or a frame is not finite; the 5 fps target at 150k vertices prints
+// Exit status 0 unless a morph fails or a frame is not finite; the 5 fps target (SimplicialLDLT) prints
 // PASS or FAIL without changing it: timings on a shared machine are not a test.
 
 #include <Eigen/LU>
@@ -24,6 +25,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -106,6 +108,7 @@ struct SolverFigures {
 struct PairFigures {
   double linear[3] = {}, arap[3] = {};  // volume / blend of end volumes at 0.25, 0.5, 0.75
   SolverFigures cholmod, ldlt;
+  bool with_cholmod = false;  // the library was built with MESHMORPH_CHOLMOD
   bool finite = true;
 };
 
@@ -114,32 +117,37 @@ double blended_volume_ratio(const Pair& p, const MatrixX3d& V, double t) {
   return meshmorph::signed_volume(V, p.F) / ((1 - t) * v0 + t * v1);
 }
 
-SolverFigures time_solver(const Options& options, const Pair& p, PoissonSolver solver, bool& finite) {
+struct SolverTimes {
+  PoissonSolver used = PoissonSolver::kSimplicialLDLT;
   std::vector<double> precompute, factor, frame;
+};
+
+// One repetition: construct, then ten in-betweens as an animation would ask for them (the ends are
+// the inputs, free, and not counted).
+void time_solver(const Pair& p, PoissonSolver solver, SolverTimes& times, bool& finite) {
   ArapInterpolationOptions o;
   o.solver = solver;
-  SolverFigures out;
-  for (int r = 0; r < options.repeat; ++r) {
-    std::unique_ptr<ArapInterpolator> arap;
-    precompute.push_back(seconds([&] { arap = std::make_unique<ArapInterpolator>(p.F, p.source, p.target, o); }));
-    factor.push_back(arap->factorization_seconds());
-    out.used = arap->solver();
-    // Ten in-betweens as an animation would ask for them; the ends are free (the inputs) and not counted.
-    const int frames = 10;
-    frame.push_back(seconds([&] {
-                      for (int k = 1; k <= frames; ++k) finite &= arap->at(k / (frames + 1.0)).allFinite();
-                    }) /
-                    frames);
-  }
-  out.precompute_s = median(precompute);
-  out.factor_s = median(factor);
-  out.frame_s = median(frame);
-  return out;
+  std::unique_ptr<ArapInterpolator> arap;
+  times.precompute.push_back(seconds([&] { arap = std::make_unique<ArapInterpolator>(p.F, p.source, p.target, o); }));
+  times.factor.push_back(arap->factorization_seconds());
+  times.used = arap->solver();
+  const int frames = 10;
+  times.frame.push_back(seconds([&] {
+                          for (int k = 1; k <= frames; ++k) finite &= arap->at(k / (frames + 1.0)).allFinite();
+                        }) /
+                        frames);
+}
+
+SolverFigures medians(const SolverTimes& times) {
+  return {times.used, median(times.precompute), median(times.factor), median(times.frame)};
 }
 
 PairFigures measure(const Options& options, const Pair& p) {
   PairFigures f;
   const ArapInterpolator arap(p.F, p.source, p.target);
+  ArapInterpolationOptions ask_cholmod;
+  ask_cholmod.solver = PoissonSolver::kCholmod;
+  f.with_cholmod = ArapInterpolator(p.F.topRows(1), p.source, p.target, ask_cholmod).solver() == PoissonSolver::kCholmod;
   for (int k = 0; k < 3; ++k) {
     const double t = kQuarterTimes[k];
     const MatrixX3d V = arap.at(t);
@@ -147,9 +155,15 @@ PairFigures measure(const Options& options, const Pair& p) {
     f.arap[k] = blended_volume_ratio(p, V, t);
     f.linear[k] = blended_volume_ratio(p, (1 - t) * p.source + t * p.target, t);
   }
-  // Alternating which solver goes first, so that drift on a shared machine hits both alike.
-  f.cholmod = time_solver(options, p, PoissonSolver::kCholmod, f.finite);
-  f.ldlt = time_solver(options, p, PoissonSolver::kSimplicialLDLT, f.finite);
+  // The two solvers take turns at going first, so that drift on a shared machine hits both alike.
+  SolverTimes cholmod, ldlt;
+  for (int r = 0; r < options.repeat; ++r) {
+    if (r % 2) time_solver(p, PoissonSolver::kSimplicialLDLT, ldlt, f.finite);
+    if (f.with_cholmod) time_solver(p, PoissonSolver::kCholmod, cholmod, f.finite);
+    if (r % 2 == 0) time_solver(p, PoissonSolver::kSimplicialLDLT, ldlt, f.finite);
+  }
+  if (f.with_cholmod) f.cholmod = medians(cholmod);
+  f.ldlt = medians(ldlt);
   return f;
 }
 
@@ -177,8 +191,10 @@ void print_header() {
 }
 
 void print_row(const Pair& p, const PairFigures& f) {
-  for (const SolverFigures* s : {&f.cholmod, &f.ldlt}) {
-    const bool first = s == &f.cholmod;
+  std::vector<const SolverFigures*> rows{&f.ldlt};
+  if (f.with_cholmod) rows.push_back(&f.cholmod);
+  for (const SolverFigures* s : rows) {
+    const bool first = s == rows.front();
     if (first)
       std::printf("%-38s %7td %7td | %5.1f %5.1f %5.1f   | %5.1f %5.1f %5.1f   |", p.label.c_str(), p.source.rows(),
                   p.F.rows(), 100 * f.linear[0], 100 * f.linear[1], 100 * f.linear[2], 100 * f.arap[0], 100 * f.arap[1],
@@ -222,7 +238,7 @@ int main(int argc, char** argv) {
       const PairFigures f = measure(options, p);
       print_row(p, f);
       ok &= f.finite;
-      large_fps = 1 / std::min(f.cholmod.frame_s, f.ldlt.frame_s);
+      large_fps = 1 / f.ldlt.frame_s;
     }
     if (!options.quick)
       std::printf("\n%s at %td vertices: %.1f frames per second after the factorization, target >= %.0f: %s\n",

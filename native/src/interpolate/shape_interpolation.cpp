@@ -180,7 +180,8 @@ MatrixX3d ArapInterpolator::at(double t) const {
         R * ((1.0 - t) * Eigen::Matrix3d::Identity() + t * term.stretch) - Eigen::Matrix3d::Identity();
     for (int k = 0; k < 3; ++k) residual[i][k] = term.weight[k] * (G_minus_I * term.e0[k] - t * term.delta[k]);
   });
-  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(s.unknowns, 3);
+  // Row-major while scattering: each update touches one contiguous row.
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> B = Eigen::MatrixXd::Zero(s.unknowns, 3);
   for (std::size_t i = 0; i < s.terms.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       const int ia = s.unknown[s.terms[i].from[k]], ib = s.unknown[s.terms[i].to[k]];

@@ -1,6 +1,6 @@
 #pragma once
 // One factorization of a sparse symmetric positive definite matrix, reused for many right-hand sides:
-// CHOLMOD's supernodal Cholesky where the library was built with it, else Eigen's SimplicialLDLT.
+// Eigen's SimplicialLDLT, or CHOLMOD's supernodal Cholesky when asked for and built in (MESHMORPH_CHOLMOD).
 
 #include <memory>
 #include <mutex>

@@ -16,8 +16,8 @@
 namespace meshmorph {
 
 enum class PoissonSolver {
-  kSimplicialLDLT,  // Eigen's own sparse LDL^T
-  kCholmod,         // SuiteSparse's supernodal Cholesky (only when the library was built with it)
+  kSimplicialLDLT,  // Eigen's own sparse LDL^T: the default, faster to factorize and as fast per frame
+  kCholmod,         // SuiteSparse's supernodal Cholesky, only with the CMake option MESHMORPH_CHOLMOD
 };
 
 struct ArapInterpolationOptions {
@@ -28,7 +28,7 @@ struct ArapInterpolationOptions {
   // Faces whose source area is below this fraction of the squared bounding-box diagonal carry no
   // gradient (their cotangent weights would be infinite); their vertices follow their other faces.
   double degenerate_area = 1e-14;
-  PoissonSolver solver = PoissonSolver::kCholmod;  // falls back to kSimplicialLDLT without CHOLMOD
+  PoissonSolver solver = PoissonSolver::kSimplicialLDLT;  // kCholmod falls back to it when not built in
   // Called with the fraction of the precomputation done; returning false cancels (CancelledError).
   std::function<bool(double)> progress;
 };
