@@ -98,8 +98,8 @@ FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const
   }
 
   // Each piece starts from its least rotated face (its principal log is the least ambiguous), which
-  // takes the branch nearest the hint; breadth first, every other face takes the branch nearest to the
-  // face it was reached from, so the angle grows continuously past pi along a turning limb.
+  // takes the branch nearest the hint; breadth first, every other face takes the branch nearest to its
+  // neighbours placed before it, so the angle grows continuously past pi along a turning limb.
   std::vector<char> found(nf, 0), oriented(nf, 0);
   std::vector<int> piece_faces;
   std::deque<int> queue;
@@ -124,8 +124,17 @@ FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const
       queue.pop_front();
       for (int g : neighbours[f]) {
         if (oriented[g]) continue;
+        // The reference is the mean of all of g's neighbours placed so far, not f's alone, so that one
+        // odd face (a sliver turned over) does not pass a wrong branch on to everything behind it.
+        Eigen::Vector3d reference = Eigen::Vector3d::Zero();
+        int placed = 0;
+        for (int h : neighbours[g])
+          if (oriented[h]) {
+            reference += out.log_rotation[h];
+            ++placed;
+          }
+        out.log_rotation[g] = nearest_branch(out.log_rotation[g], reference / placed);
         oriented[g] = 1;
-        out.log_rotation[g] = nearest_branch(out.log_rotation[g], out.log_rotation[f]);
         queue.push_back(g);
       }
     }

@@ -25,7 +25,7 @@ struct FaceRotations {
 // @param[in] target     #V by 3 positions at t = 1
 // @param[in] min_area   faces of smaller source area are skipped
 // @param[in] hint       axis-angle vector that each edge-connected piece's first face takes its
-//   branch nearest to; the rest follow their breadth-first parent
+//   branch nearest to; the rest, breadth first, the mean of their neighbours placed before them
 FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
                              double min_area, const Eigen::Vector3d& hint);
 
