@@ -147,7 +147,8 @@ PairFigures measure(const Options& options, const Pair& p) {
   const ArapInterpolator arap(p.F, p.source, p.target);
   ArapInterpolationOptions ask_cholmod;
   ask_cholmod.solver = PoissonSolver::kCholmod;
-  f.with_cholmod = ArapInterpolator(p.F.topRows(1), p.source, p.target, ask_cholmod).solver() == PoissonSolver::kCholmod;
+  f.with_cholmod =
+      ArapInterpolator(p.F.topRows(1), p.source, p.target, ask_cholmod).solver() == PoissonSolver::kCholmod;
   for (int k = 0; k < 3; ++k) {
     const double t = kQuarterTimes[k];
     const MatrixX3d V = arap.at(t);

@@ -33,8 +33,8 @@ void bind_interpolate(py::module_& m) {
                throw;
              }
            }),
-           py::arg("F"), py::arg("source"), py::arg("target"), py::arg("rotation_hint") = ArapInterpolationOptions{}.rotation_hint,
-           py::arg("progress") = py::none())
+           py::arg("F"), py::arg("source"), py::arg("target"),
+           py::arg("rotation_hint") = ArapInterpolationOptions{}.rotation_hint, py::arg("progress") = py::none())
       .def("at", &ArapInterpolator::at, py::arg("t"), py::call_guard<py::gil_scoped_release>(),
            "#V by 3 positions at t (the inputs themselves at 0 and 1).")
       .def_property_readonly("solver", &ArapInterpolator::solver)

@@ -93,9 +93,9 @@ TEST(ArapInterpolator, EndsAreTheInputsAndTheSolveMeetsThem) {
 }
 
 struct TurnCase {
-  double degrees;        // the true turn from source to target
-  double hint_degrees;   // rotation hint (the ends cannot tell 270 from -90)
-  double half_degrees;   // expected turn at t = 0.5
+  double degrees;       // the true turn from source to target
+  double hint_degrees;  // rotation hint (the ends cannot tell 270 from -90)
+  double half_degrees;  // expected turn at t = 0.5
 };
 
 class RigidTurn : public ::testing::TestWithParam<TurnCase> {};
@@ -126,7 +126,9 @@ INSTANTIATE_TEST_SUITE_P(Turns, RigidTurn,
                          ::testing::Values(TurnCase{90, 0, 45}, TurnCase{270, 270, 135}, TurnCase{-200, -200, -100},
                                            TurnCase{270, 0, -45}),  // no hint: the shorter way round
                          [](const ::testing::TestParamInfo<TurnCase>& info) {
-                           auto name = [](double d) { return (d < 0 ? "minus" : "") + std::to_string(static_cast<int>(std::abs(d))); };
+                           auto name = [](double d) {
+                             return (d < 0 ? "minus" : "") + std::to_string(static_cast<int>(std::abs(d)));
+                           };
                            return "by" + name(info.param.degrees) + "hint" + name(info.param.hint_degrees);
                          });
 

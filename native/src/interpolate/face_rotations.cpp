@@ -42,8 +42,8 @@ Eigen::Vector3d nearest_branch(const Eigen::Vector3d& log, const Eigen::Vector3d
   return (angle + k * kTwoPi) * axis;
 }
 
-FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
-                             double min_area, const Eigen::Vector3d& hint) {
+FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target, double min_area,
+                             const Eigen::Vector3d& hint) {
   const Eigen::Index nf = F.rows();
   FaceRotations out;
   out.stretch.assign(nf, Eigen::Matrix3d::Identity());
@@ -53,9 +53,8 @@ FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const
 
   for (Eigen::Index f = 0; f < nf; ++f) {
     const Eigen::Vector3i face = F.row(f).transpose();
-    const Eigen::Vector3d n0 = (source.row(face[1]) - source.row(face[0]))
-                                   .cross(source.row(face[2]) - source.row(face[0]))
-                                   .transpose();
+    const Eigen::Vector3d n0 =
+        (source.row(face[1]) - source.row(face[0])).cross(source.row(face[2]) - source.row(face[0])).transpose();
     if (!(0.5 * n0.norm() >= min_area) || n0.norm() == 0) {
       out.skipped[f] = 1;
       ++out.skipped_count;

@@ -26,8 +26,8 @@ struct FaceRotations {
 // @param[in] min_area   faces of smaller source area are skipped
 // @param[in] hint       axis-angle vector that each edge-connected piece's first face takes its
 //   branch nearest to; the rest, breadth first, the mean of their neighbours placed before them
-FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
-                             double min_area, const Eigen::Vector3d& hint);
+FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target, double min_area,
+                             const Eigen::Vector3d& hint);
 
 // The axis-angle vector equivalent to `log` (same rotation: angle changed by a multiple of 2 pi along
 // its axis) that lies nearest to `reference`.

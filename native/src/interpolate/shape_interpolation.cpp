@@ -32,8 +32,8 @@ struct FaceTerm {
 struct ArapInterpolator::State {
   MatrixX3d source, target;
   std::vector<FaceTerm> terms;
-  std::vector<int> unknown;          // per vertex: its row in the system, or -1 (held, or in no face)
-  std::vector<int> piece;            // per vertex: its connected piece, or -1 (in no face with a gradient)
+  std::vector<int> unknown;           // per vertex: its row in the system, or -1 (held, or in no face)
+  std::vector<int> piece;             // per vertex: its connected piece, or -1 (in no face with a gradient)
   std::vector<double> vertex_weight;  // mean of the source and target vertex areas
   int pieces = 0;
   int unknowns = 0;
@@ -45,8 +45,7 @@ struct ArapInterpolator::State {
 namespace {
 
 void report(const ArapInterpolationOptions& options, double fraction) {
-  if (options.progress && !options.progress(fraction))
-    throw CancelledError("shape interpolation cancelled");
+  if (options.progress && !options.progress(fraction)) throw CancelledError("shape interpolation cancelled");
 }
 
 double vertex_area_share(const VerticesRef& V, const Eigen::Vector3i& f) {
@@ -63,16 +62,14 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
                     " vertices but the target ", target.rows(), "; both shapes must share one vertex order");
   MESHMORPH_REQUIRE(F.size() == 0 || (F.minCoeff() >= 0 && F.maxCoeff() < nv), InvalidMeshError,
                     "shape interpolation: a face refers to a vertex beyond the ", nv, " given");
-  MESHMORPH_REQUIRE(source.allFinite() && target.allFinite(), InvalidMeshError,
-                    "shape interpolation: the ", source.allFinite() ? "target" : "source",
-                    " has non-finite coordinates");
+  MESHMORPH_REQUIRE(source.allFinite() && target.allFinite(), InvalidMeshError, "shape interpolation: the ",
+                    source.allFinite() ? "target" : "source", " has non-finite coordinates");
   State& s = *state_;
   s.source = source;
   s.target = target;
   report(options, 0.0);
 
-  const double diagonal =
-      nv ? (source.colwise().maxCoeff() - source.colwise().minCoeff()).norm() : 0.0;
+  const double diagonal = nv ? (source.colwise().maxCoeff() - source.colwise().minCoeff()).norm() : 0.0;
   const detail::FaceRotations rotations =
       detail::face_rotations(F, source, target, options.degenerate_area * diagonal * diagonal, options.rotation_hint);
   s.degenerate = rotations.skipped_count;
@@ -120,7 +117,8 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
     term.stretch = rotations.stretch[f];
     term.angle = rotations.log_rotation[f].norm();
     term.axis = term.angle > 0 ? Eigen::Vector3d(rotations.log_rotation[f] / term.angle) : Eigen::Vector3d::UnitX();
-    const double twice_area = (source.row(F(f, 1)) - source.row(F(f, 0))).cross(source.row(F(f, 2)) - source.row(F(f, 0))).norm();
+    const double twice_area =
+        (source.row(F(f, 1)) - source.row(F(f, 0))).cross(source.row(F(f, 2)) - source.row(F(f, 0))).norm();
     for (int k = 0; k < 3; ++k) {
       const int corner = F(f, k), a = F(f, (k + 1) % 3), b = F(f, (k + 2) % 3);
       const Eigen::Vector3d u = (source.row(a) - source.row(corner)).transpose();
