@@ -26,7 +26,6 @@ add_library(meshmorph_core STATIC
   src/metamesh/source_lookup.cpp
   src/metamesh/pseudo_metamesh.cpp
   src/metamesh/surface_distance.cpp
-  src/detail/orientation.cpp
   src/correspond/symmetric_dirichlet.cpp
   src/correspond/common_mesh.cpp
   src/correspond/barrier_newton.cpp
@@ -40,15 +39,17 @@ add_library(meshmorph_core STATIC
   src/warp/laplacian_warp.cpp
   src/measure/fidelity.cpp
   src/measure/fidelity_json.cpp
+  src/interpolate/face_rotations.cpp
+  src/interpolate/spd_solver.cpp
+  src/interpolate/shape_interpolation.cpp
+  src/interpolate/signed_volume.cpp
 )
 target_include_directories(meshmorph_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)  # the morph maps both meshes at once
-# CGAL (header-only) for exact orientation predicates; its exact fallback needs GMP and MPFR.
-find_package(CGAL REQUIRED)
 target_link_libraries(meshmorph_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE OpenMeshCore OpenMeshTools CGAL::CGAL)
+  PRIVATE OpenMeshCore OpenMeshTools)
 # -Wno-maybe-uninitialized: OpenMesh's PropertyT::push_back() appends a default-constructed VectorT,
 # whose coordinates are left uninitialized on purpose; GCC 12 flags it, after inlining, in every
 # source that adds a vertex, and a pragma cannot reach that location.
@@ -59,13 +60,28 @@ if(_om_includes)
   target_include_directories(meshmorph_core SYSTEM PRIVATE ${_om_includes})
 endif()
 target_compile_definitions(meshmorph_core PRIVATE _USE_MATH_DEFINES)
+# CHOLMOD (libsuitesparse-dev) as the shape interpolation's solver, for comparison only: measured against
+# Eigen's SimplicialLDLT (native/bench/README.md) it factorizes 1.1-2.3x slower and solves a frame in about
+# the same time on this project's meshes, and it would bring libcholmod, BLAS, LAPACK and libgfortran into
+# the Python module that Blender loads; so SimplicialLDLT is the default and this is off.
+option(MESHMORPH_CHOLMOD "Offer SuiteSparse's CHOLMOD to the shape interpolation (PoissonSolver::kCholmod)" OFF)
+if(MESHMORPH_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+endif()
+if(MESHMORPH_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(meshmorph_core SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(meshmorph_core PRIVATE ${CHOLMOD_LIBRARY})
+  # On the one source that uses it, so that switching the option rebuilds one file.
+  set_source_files_properties(src/interpolate/spd_solver.cpp PROPERTIES COMPILE_DEFINITIONS MESHMORPH_HAVE_CHOLMOD)
+endif()
 
-# The one source that uses CGAL (self-intersections), on its own: CGAL::CGAL's usage requirements add
+# The sources that use CGAL (self-intersections, and the exact orientation test of detail/orientation.h), on their own: CGAL::CGAL's usage requirements add
 # -frounding-math, which the rest of the library should not be compiled with, and its headers are slow.
 # The library takes only CGAL's link dependencies (gmp, mpfr).
 find_package(CGAL 5.5 REQUIRED)
-add_library(meshmorph_cgal OBJECT src/measure/self_intersections.cpp)
-target_include_directories(meshmorph_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(meshmorph_cgal OBJECT src/measure/self_intersections.cpp src/detail/orientation.cpp)
+target_include_directories(meshmorph_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meshmorph_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_compile_options(meshmorph_cgal PRIVATE -Wall -Wextra)
 target_sources(meshmorph_core PRIVATE $<TARGET_OBJECTS:meshmorph_cgal>)

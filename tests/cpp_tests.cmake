@@ -20,6 +20,8 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity_json.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/self_intersections.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/interpolate/shape_interpolation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/interpolate/signed_volume.cpp
 )
 target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)
