@@ -192,9 +192,12 @@ def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, 
                                          int(max_depth), float(max_error_percent))
 
 
+MORPH_METHODS = ("thesis", "common")
+
+
 def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, basis: str = "ctps-c2a",
           support_radius: float = 2.0, steps: int = 15, max_error_percent: float = 0.45, stages: bool = False,
-          progress=None) -> dict:
+          progress=None, method: str = "thesis", tolerance_percent: float = 0.25) -> dict:
     """The whole morph of two meshes of one kind (both closed genus 0, or both disk-like).
 
     pairs: the pairs JSON's list, or (source, target[, name]) tuples. progress(fraction, stage) is
@@ -205,11 +208,19 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
     thesis's construction alone). With stages=True the result also has 'stages': {name: {'vertices',
     'faces'[, 'original_index']}} for 'source_simplified' (sphere only; original_index: the input
     index of each vertex), 'source_map', 'source_aligned' (input vertex order) and the same for target.
+    method: 'thesis' (the RBF warp and pseudo-metamesh above) or 'common' (one common triangulation,
+    fold-free in both domains, within tolerance_percent of both inputs; its stages are the maps and
+    'common_source_domain', 'common_target_domain'). basis, support_radius, steps and
+    max_error_percent are the thesis method's, tolerance_percent the common one's.
     """
+    if method not in MORPH_METHODS:
+        raise ValueError(f"unknown morph method {method!r}; choose one of {', '.join(MORPH_METHODS)}")
+    if not (0.01 <= float(tolerance_percent) <= 100):
+        raise ValueError(f"tolerance_percent must be from 0.01 to 100, not {tolerance_percent}")
     return _native.morph(as_vertices(source_vertices, "source_vertices"), as_faces(source_faces, "source_faces"),
                          as_vertices(target_vertices, "target_vertices"), as_faces(target_faces, "target_faces"),
                          as_pairs(pairs), basis, float(support_radius), int(steps), float(max_error_percent),
-                         bool(stages), progress)
+                         bool(stages), progress, method, float(tolerance_percent))
 
 
 INTERPOLATION_METHODS = ("arap", "linear")

@@ -18,9 +18,12 @@ void bind_morph(py::module_& m) {
       "morph",
       [](const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
          const std::vector<std::tuple<int, int, std::string>>& pairs, const std::string& basis, double support_radius,
-         int steps, double max_error_percent, bool stages, py::object progress) {
+         int steps, double max_error_percent, bool stages, py::object progress, const std::string& method,
+         double tolerance_percent) {
         PythonProgress relay(std::move(progress));
         MorphOptions options;
+        options.method = parse_morph_method(method);
+        options.common.tolerance_percent = tolerance_percent;
         options.align.basis = parse_radial_basis(basis);
         options.align.support_radius = support_radius;
         options.align.steps = steps;
@@ -58,7 +61,8 @@ void bind_morph(py::module_& m) {
       py::arg("Vs"), py::arg("Fs"), py::arg("Vt"), py::arg("Ft"), py::arg("pairs"), py::arg("basis") = "ctps-c2a",
       py::arg("support_radius") = 2.0, py::arg("steps") = 15,
       py::arg("max_error_percent") = MetameshOptions{}.max_error_percent, py::arg("stages") = false,
-      py::arg("progress") = py::none(),
+      py::arg("progress") = py::none(), py::arg("method") = to_string(MorphOptions{}.method),
+      py::arg("tolerance_percent") = CommonTriangulationOptions{}.tolerance_percent,
       "The whole morph: metamesh faces, positions at t = 0 and t = 1 (each input's coordinates), report.");
 }
 

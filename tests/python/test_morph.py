@@ -47,6 +47,30 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
     assert [f for f, _ in stages] == sorted(f for f, _ in stages)
 
 
+def test_common_method_is_fold_free_and_landmark_exact(meshes):
+    cow, tri = meshes
+    pairs = json.loads(PAIRS.read_text())["pairs"]
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="common",
+                       tolerance_percent=0.25, stages=True)
+    F = result["faces"]
+    for shape in ("source", "target"):
+        report = api.info(result[shape], F)
+        assert report["topology"] == "sphere", report["reasons"]
+    r = result["report"]
+    assert r["method"] == "common"
+    c = r["correspondence"]
+    assert c["fold_free"] == {"source_domain": True, "target_domain": True}
+    assert c["approximation"]["source_max_error_percent"] <= 0.25 + 1e-9
+    assert c["approximation"]["target_max_error_percent"] <= 0.25 + 1e-9
+    for p in pairs:  # one vertex of T is on both features
+        at = np.argmin(np.linalg.norm(result["source"] - cow.vertices[p["source"]], axis=1))
+        assert np.linalg.norm(result["source"][at] - cow.vertices[p["source"]]) < 1e-12, p["name"]
+        assert np.linalg.norm(result["target"][at] - tri.vertices[p["target"]]) < 1e-12, p["name"]
+    assert {"common_source_domain", "common_target_domain"} <= set(result["stages"])
+    with pytest.raises(ValueError, match="unknown morph method"):
+        api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="rbf")
+
+
 def test_morph_can_be_cancelled_and_rejects_bad_input(meshes, data_dir):
     cow, tri = meshes
     pairs = json.loads(PAIRS.read_text())["pairs"]

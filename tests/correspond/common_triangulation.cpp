@@ -1,0 +1,112 @@
+// Tests of meshmorph/correspond/common_triangulation.h through morph() with MorphMethod::kCommon: the
+// common triangulation is fold-free in both domains (certified by the exact predicates), its landmarks
+// are exact, two identical inputs give the identity, and both ends are within the tolerance of their
+// inputs when measured densely (all vertices and 50,000 random points each way).
+
+#include "meshmorph/correspond/common_triangulation.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "meshmorph/io/read_mesh.h"
+#include "meshmorph/measure/fidelity.h"
+#include "meshmorph/morph/morph.h"
+#include "support/mesh_factory.h"
+
+namespace meshmorph {
+namespace {
+
+double diagonal(const MatrixX3d& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
+
+MorphResult common_morph(const TriangleMesh& s, const TriangleMesh& t, const std::vector<FeaturePair>& pairs,
+                         double tolerance = 0.25) {
+  MorphOptions options;
+  options.method = MorphMethod::kCommon;
+  options.common.tolerance_percent = tolerance;
+  return morph(s.V, s.F, t.V, t.F, pairs, options);
+}
+
+// The default cube of Blender: 8 corners, 12 triangles, counter-clockwise seen from outside.
+TriangleMesh cube() {
+  TriangleMesh m;
+  m.V.resize(8, 3);
+  for (int i = 0; i < 8; ++i) m.V.row(i) << (i & 1 ? 1 : -1), (i & 2 ? 1 : -1), (i & 4 ? 1 : -1);
+  m.F.resize(12, 3);
+  m.F << 0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5;
+  return m;
+}
+
+void expect_certified(const MorphResult& r) {
+  const auto& c = r.report["correspondence"];
+  EXPECT_TRUE(c["fold_free"]["source_domain"].get<bool>());
+  EXPECT_TRUE(c["fold_free"]["target_domain"].get<bool>());
+  EXPECT_EQ(c["landmarks"]["landmark_error"].get<double>(), 0.0);
+}
+
+TEST(CommonTriangulation, IdenticalInputsWithExactPairsGiveTheIdentity) {
+  const TriangleMesh ico = test::icosphere(3);
+  const std::vector<FeaturePair> pairs = {{0, 0, "a"}, {5, 5, "b"}, {200, 200, "c"}, {611, 611, "d"}};
+  const MorphResult r = common_morph(ico, ico, pairs);
+  expect_certified(r);
+  EXPECT_LT((r.source - r.target).cwiseAbs().maxCoeff(), 1e-6 * diagonal(ico.V));
+}
+
+TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {
+  const TriangleMesh box = cube(), ball = test::icosphere(3);
+  // Corners of the cube and the sphere's vertices nearest the corners' directions.
+  std::vector<FeaturePair> all;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d d = box.V.row(corner).normalized();
+    Eigen::Index nearest = 0;
+    (ball.V * d).maxCoeff(&nearest);
+    all.push_back({corner, static_cast<int>(nearest), "corner " + std::to_string(corner)});
+  }
+  for (const std::size_t n : {1, 2, 3, 4, 6, 8}) {
+    SCOPED_TRACE(n);
+    const std::vector<FeaturePair> pairs(all.begin(), all.begin() + static_cast<long>(n));
+    const MorphResult there = common_morph(box, ball, pairs), back = common_morph(ball, box, pairs);
+    expect_certified(there);
+    EXPECT_LT(there.source.rows(), 10000);
+    EXPECT_LT(back.source.rows(), 10000);
+    for (std::size_t k = 0; k < n; ++k) {  // the landmark vertex of T is on both features
+      const auto rows = (there.source.rowwise() - box.V.row(pairs[k].source)).rowwise().norm();
+      Eigen::Index v = 0;
+      EXPECT_LT(rows.minCoeff(&v), 1e-12);
+      EXPECT_LT((there.target.row(v) - ball.V.row(pairs[k].target)).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely) {
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh cow = read_mesh(data + "/cow.off").mesh, tri = read_mesh(data + "/triceratops.off").mesh;
+  // The demo's pairs (examples/cow_triceratops.json).
+  const std::vector<FeaturePair> pairs = {{1156, 409, "snout"},           {2334, 2148, "tail"},
+                                          {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
+                                          {2255, 1342, "hind right foot"},  {901, 1263, "hind left foot"},
+                                          {1294, 1181, "horn"}};
+  const MorphResult r = common_morph(cow, tri, pairs);
+  expect_certified(r);
+  const Fidelity at0 = measure_fidelity(r.source, r.F, cow.V, cow.F), at1 = measure_fidelity(r.target, r.F, tri.V, tri.F);
+  EXPECT_LE(at0.hausdorff_percent, 0.26);
+  EXPECT_LE(at1.hausdorff_percent, 0.26);
+  EXPECT_NEAR(at0.area_ratio, 1.0, 0.01);
+  EXPECT_NEAR(at1.area_ratio, 1.0, 0.01);
+}
+
+TEST(CommonTriangulation, DisksKeepTheirRimOnTheCircle) {
+  const TriangleMesh small = test::disk_grid(8), large = test::disk_grid(14);
+  // Corner (0) and centre pairs: (n+1)^2 grid vertices, the centre at n/2 * (n+2).
+  const std::vector<FeaturePair> pairs = {{0, 0, "corner"}, {4 * 10, 7 * 16, "centre"}};
+  MorphOptions options;
+  options.method = MorphMethod::kCommon;
+  const MorphResult r = morph(small.V, small.F, large.V, large.F, pairs, options);
+  expect_certified(r);
+  EXPECT_LE(measure_fidelity(r.source, r.F, small.V, small.F).hausdorff_percent, 0.26);
+  EXPECT_LE(measure_fidelity(r.target, r.F, large.V, large.F).hausdorff_percent, 0.26);
+}
+
+}  // namespace
+}  // namespace meshmorph
