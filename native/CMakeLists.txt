@@ -1,3 +1,9 @@
+# The fuzz build is the readers and their fuzz targets alone (native/fuzz).
+if(MESHMORPH_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # The C++ library: no Python, no Blender.
 add_library(meshmorph_core STATIC
   src/detail/openmesh_mesh.cpp
@@ -5,6 +11,12 @@ add_library(meshmorph_core STATIC
   src/io/write_mesh.cpp
   src/io/text_scan.cpp
   src/io/mesh_format.cpp
+  src/io/tokens.cpp
+  src/io/read_obj.cpp
+  src/io/read_ply.cpp
+  src/io/read_stl.cpp
+  src/io/read_pairs.cpp
+  src/io/write_file.cpp
   src/validate/validate_mesh.cpp
   src/validate/report_json.cpp
   src/normalize/normalize.cpp

@@ -8,92 +8,74 @@
 #include <sstream>
 
 #include "io/mesh_format.h"
+#include "io/polygon_soup.h"
 #include "io/quiet_openmesh.h"
 #include "io/raw_importer.h"
+#include "io/read_obj.h"
+#include "io/read_ply.h"
+#include "io/read_stl.h"
 #include "io/text_scan.h"
 #include "meshmorph/error.h"
 
 namespace meshmorph {
 namespace {
 
-// Text formats go through the scan (exact coordinates, checked counts); binary PLY and STL go to
-// OpenMesh's reader as they are.
-detail::RawImporter read_with_openmesh(const std::string& path, const std::string& format) {
+// OFF goes through the scan (exact coordinates, checked counts, held up under fuzzing) and then
+// OpenMesh's reader on the scan's cleaned text; OBJ, PLY and STL have readers of their own.
+detail::PolygonSoup read_off(const std::string& bytes) {
+  const detail::TextScan scan = detail::scan_off(bytes);
+  MESHMORPH_REQUIRE(scan.problem.empty(), IoError, scan.problem);
   detail::RawImporter importer;
   OpenMesh::IO::Options options;
-  detail::TextScan scan;
-  bool text = format == "off" || format == "obj";
-  if (format == "off") scan = detail::scan_off(path);
-  if (format == "obj") scan = detail::scan_obj(path);
-  if (format == "ply") {
-    bool binary = false;
-    scan = detail::scan_ply(path, binary);
-    text = !binary;
-  }
-  MESHMORPH_REQUIRE(scan.problem.empty(), IoError, "the file ", scan.problem);
-
   bool ok = false;
   {
     detail::QuietOpenMesh quiet;
-    if (text) {
-      std::istringstream in(scan.text);
-      ok = OpenMesh::IO::IOManager().read(in, format, importer, options);
-    } else {
-      ok = OpenMesh::IO::IOManager().read(path, importer, options);
-    }
+    std::istringstream in(scan.text);
+    ok = OpenMesh::IO::IOManager().read(in, "off", importer, options);
   }
-  MESHMORPH_REQUIRE(ok, IoError, "cannot be read as ", format, " (the file is malformed or truncated)");
-
-  if (text && !scan.coordinates.empty()) {
-    MESHMORPH_REQUIRE(importer.points.size() == scan.coordinates.size(), IoError, "the file is malformed: ",
-                      scan.coordinates.size(), " vertices are written but ", importer.points.size(), " could be read");
-    for (std::size_t i = 0; i < scan.coordinates.size(); ++i) {
-      const Eigen::Vector3d& p = scan.coordinates[i];
-      importer.points[i] = OpenMesh::Vec3d(p.x(), p.y(), p.z());  // full precision, non-finite values kept
-    }
+  MESHMORPH_REQUIRE(ok, IoError, "cannot be read as off (it is malformed or truncated)");
+  MESHMORPH_REQUIRE(importer.points.size() == scan.coordinates.size(), IoError, "is malformed: ",
+                    scan.coordinates.size(), " vertices are written but ", importer.points.size(), " could be read");
+  MESHMORPH_REQUIRE(importer.polygons.size() == static_cast<std::size_t>(scan.declared_faces), IoError,
+                    "is malformed: its header declares ", scan.declared_faces, " faces but ", importer.polygons.size(),
+                    " could be read");
+  detail::PolygonSoup soup;
+  soup.points = scan.coordinates;  // full precision, non-finite values kept
+  for (const auto& polygon : importer.polygons) {
+    soup.corners.insert(soup.corners.end(), polygon.begin(), polygon.end());
+    soup.end_polygon();
   }
-  if (text && scan.declared_faces >= 0)
-    MESHMORPH_REQUIRE(importer.polygons.size() == static_cast<std::size_t>(scan.declared_faces), IoError,
-                      "the file is malformed: its header declares ", scan.declared_faces, " faces but ",
-                      importer.polygons.size(), " could be read");
-  // Only OFF can say "no vertices" on purpose (an explicit 0 0 header); anything else read as empty
-  // was not a mesh of that format.
-  MESHMORPH_REQUIRE(format == "off" || !importer.points.empty(), IoError, "holds no vertices (is it a ", format,
-                    " file?)");
-  return importer;
+  return soup;
 }
 
-ReadMeshResult read_mesh_unnamed(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  MESHMORPH_REQUIRE(fs::exists(path, ec), IoError, "no such file");
-  MESHMORPH_REQUIRE(fs::is_regular_file(path, ec), IoError, "not a regular file");
-  MESHMORPH_REQUIRE(std::ifstream(path).good(), IoError, "cannot open the file for reading");
-  MESHMORPH_REQUIRE(fs::file_size(path, ec) > 0, IoError, "the file is empty");
-  const std::string format = detail::mesh_format(path);
+detail::PolygonSoup read_soup(const std::string& bytes, const std::string& format) {
+  if (format == "off") return read_off(bytes);
+  if (format == "obj") return detail::read_obj(bytes);
+  if (format == "ply") return detail::read_ply(bytes);
+  if (format == "stl") return detail::read_stl(bytes);
+  throw IoError("unknown mesh format '" + format + "' (meshmorph uses off, obj, ply and stl)");
+}
 
-  const detail::RawImporter importer = read_with_openmesh(path, format);
-
+ReadMeshResult triangulate(const detail::PolygonSoup& soup) {
   ReadMeshResult result;
   auto& mesh = result.mesh;
-  mesh.V.resize(static_cast<Eigen::Index>(importer.points.size()), 3);
-  for (std::size_t i = 0; i < importer.points.size(); ++i) {
-    const auto& p = importer.points[i];
-    mesh.V.row(static_cast<Eigen::Index>(i)) << p[0], p[1], p[2];
-  }
+  mesh.V.resize(static_cast<Eigen::Index>(soup.points.size()), 3);
+  for (std::size_t i = 0; i < soup.points.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = soup.points[i].transpose();
 
   std::vector<int> corners;
   std::size_t polygons_dropped = 0;
-  for (const auto& polygon : importer.polygons) {
-    if (polygon.size() < 3) {
+  std::size_t begin = 0;
+  for (const std::size_t end : soup.ends) {
+    const std::size_t n = end - begin;
+    const int* polygon = soup.corners.data() + begin;
+    begin = end;
+    if (n < 3) {
       ++polygons_dropped;
       continue;
     }
-    if (polygon.size() > 3) ++result.polygons_triangulated;
+    if (n > 3) ++result.polygons_triangulated;
     // A fan from the first corner; validation flags any triangle this leaves degenerate.
-    for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-      corners.insert(corners.end(), {polygon[0], polygon[k], polygon[k + 1]});
-    }
+    for (std::size_t k = 1; k + 1 < n; ++k) corners.insert(corners.end(), {polygon[0], polygon[k], polygon[k + 1]});
   }
   mesh.F = Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
 
@@ -108,18 +90,50 @@ ReadMeshResult read_mesh_unnamed(const std::string& path) {
   return result;
 }
 
+std::string read_bytes(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  MESHMORPH_REQUIRE(fs::exists(path, ec), IoError, ec ? "cannot be looked up (" + ec.message() + ")" : "no such file");
+  MESHMORPH_REQUIRE(!fs::is_directory(path, ec), IoError, "is a folder, not a mesh file");
+  MESHMORPH_REQUIRE(fs::is_regular_file(path, ec), IoError, "not a regular file");
+  const std::uintmax_t size = fs::file_size(path, ec);
+  MESHMORPH_REQUIRE(!ec, IoError, "cannot be read (", ec.message(), ")");
+  MESHMORPH_REQUIRE(size > 0, IoError, "the file is empty");
+  std::ifstream in(path, std::ios::binary);
+  MESHMORPH_REQUIRE(in.good(), IoError, "cannot open the file for reading");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  MESHMORPH_REQUIRE(in.gcount() == static_cast<std::streamsize>(size), IoError, "cannot read the whole file");
+  return bytes;
+}
+
 }  // namespace
+
+ReadMeshResult read_mesh_from_buffer(const std::string& bytes, const std::string& format) {
+  try {
+    const detail::PolygonSoup soup = read_soup(bytes, format);
+    // Only OFF can say "no vertices" on purpose (an explicit 0 0 header); anything else read as empty
+    // was not a mesh of that format.
+    MESHMORPH_REQUIRE(format == "off" || !soup.points.empty(), IoError, "holds no vertices (is it a ", format, " file?)");
+    return triangulate(soup);
+  } catch (const IoError& e) {
+    throw IoError(std::string("the file ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw IoError("the file declares more data than fits in memory (is it malformed?)");
+  }
+}
 
 ReadMeshResult read_mesh(const std::string& path) {
   // Every message names the file, so a user of the CLI or of Blender sees which input failed.
   try {
-    return read_mesh_unnamed(path);
+    const std::string format = detail::mesh_format(path);
+    return read_mesh_from_buffer(read_bytes(path), format);
   } catch (const IoError& e) {
     throw IoError(path + ": " + e.what());
   } catch (const InvalidMeshError& e) {
     throw InvalidMeshError(path + ": " + e.what());
   } catch (const std::bad_alloc&) {
-    throw IoError(path + ": the file declares more data than fits in memory (is it malformed?)");
+    throw IoError(path + ": the file is larger than the memory available");
   }
 }
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include <array>
@@ -59,8 +58,8 @@ std::string strip_comment(std::string line) {
 
 }  // namespace
 
-TextScan scan_off(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+TextScan scan_off(const std::string& bytes) {
+  std::istringstream in(bytes);
   TextScan scan;
   std::string line;
   enum class Part { kKeyword, kCounts, kVertices, kFaces } part = Part::kKeyword;
@@ -123,99 +122,6 @@ TextScan scan_off(const std::string& path) {
                    std::to_string(scan.declared_faces) + " faces, but the file ends after " +
                    std::to_string(vertices_seen) + " vertices and " + std::to_string(scan.face_records) + " faces";
   }
-  return scan;
-}
-
-TextScan scan_obj(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  TextScan scan;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> tokens = words_of(line);
-    if (!tokens.empty() && tokens[0] == "v") {
-      if (!take_coordinates(tokens, 1, {0, 1, 2}, scan.coordinates)) {
-        scan.problem = "is malformed: vertex " + std::to_string(scan.coordinates.size()) + " does not have three numbers";
-        return scan;
-      }
-      scan.text += joined(tokens);
-      continue;
-    }
-    if (!tokens.empty() && tokens[0] == "f") ++scan.face_records;
-    scan.text += line + '\n';
-  }
-  if (scan.coordinates.empty()) scan.problem = "holds no vertices (no 'v' lines; is it an OBJ file?)";
-  return scan;
-}
-
-TextScan scan_ply(const std::string& path, bool& binary) {
-  std::ifstream in(path, std::ios::binary);
-  TextScan scan;
-  binary = false;
-  std::string line;
-  if (!std::getline(in, line) || words_of(line) != std::vector<std::string>{"ply"}) {
-    scan.problem = "does not start with a PLY header";
-    return scan;
-  }
-  scan.text += "ply\n";
-  // Header: the element order and the positions of x, y, z among the vertex properties.
-  std::vector<std::string> elements;
-  std::array<std::size_t, 3> at{0, 1, 2};
-  std::size_t vertex_properties = 0;
-  bool header_ended = false;
-  while (std::getline(in, line)) {
-    const std::vector<std::string> tokens = words_of(line);
-    scan.text += line + '\n';
-    if (tokens.empty()) continue;
-    if (tokens[0] == "format") {
-      if (tokens.size() < 2 || tokens[1] != "ascii") {
-        binary = true;
-        return scan;
-      }
-    } else if (tokens[0] == "element" && tokens.size() >= 3) {
-      elements.push_back(tokens[1]);
-      long count = 0;
-      if (!parse_count(tokens[2], count)) {
-        scan.problem = "has a malformed element line in its header";
-        return scan;
-      }
-      if (tokens[1] == "vertex") scan.declared_vertices = count;
-      if (tokens[1] == "face") scan.declared_faces = count;
-    } else if (tokens[0] == "property" && !elements.empty() && elements.back() == "vertex" && tokens.size() >= 3) {
-      const std::string& name = tokens.back();
-      if (name == "x" || name == "y" || name == "z") at[name[0] - 'x'] = vertex_properties;
-      ++vertex_properties;
-    } else if (tokens[0] == "end_header") {
-      header_ended = true;
-      break;
-    }
-  }
-  if (!header_ended || scan.declared_vertices < 0) {
-    scan.problem = "has no complete PLY header with vertices";
-    return scan;
-  }
-  if (elements.empty() || elements.front() != "vertex") return scan;  // unusual order: left to OpenMesh
-  long body_line = 0;
-  while (std::getline(in, line)) {
-    std::vector<std::string> tokens = words_of(line);
-    if (tokens.empty()) continue;
-    if (body_line < scan.declared_vertices) {
-      if (!take_coordinates(tokens, 0, at, scan.coordinates)) {
-        scan.problem = "is malformed: vertex " + std::to_string(body_line) + " does not have three numbers";
-        return scan;
-      }
-      scan.text += joined(tokens);
-    } else {
-      ++scan.face_records;
-      scan.text += line + '\n';
-    }
-    ++body_line;
-  }
-  if (static_cast<long>(scan.coordinates.size()) < scan.declared_vertices ||
-      (scan.declared_faces >= 0 && scan.face_records < scan.declared_faces))
-    scan.problem = "is truncated: its header declares " + std::to_string(scan.declared_vertices) + " vertices and " +
-                   std::to_string(std::max(scan.declared_faces, 0L)) + " faces, but the file ends after " +
-                   std::to_string(scan.coordinates.size()) + " vertices and " + std::to_string(scan.face_records) +
-                   " faces";
   return scan;
 }
 

@@ -115,27 +115,4 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   return result;
 }
 
-std::vector<FeaturePair> read_pairs(const std::string& path) {
-  std::ifstream in(path);
-  MESHMORPH_REQUIRE(in.good(), IoError, path, ": cannot open the pairs file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    throw IoError(path + ": not a JSON file (" + e.what() + ")");
-  }
-  MESHMORPH_REQUIRE(j.is_object() && j.contains("pairs") && j["pairs"].is_array(), InvalidPairsError, path,
-                    ": expected {\"pairs\": [{\"source\": i, \"target\": j, \"name\": \"...\"}, ...]}");
-  std::vector<FeaturePair> pairs;
-  for (std::size_t k = 0; k < j["pairs"].size(); ++k) {
-    const auto& p = j["pairs"][k];
-    MESHMORPH_REQUIRE(p.is_object() && p.contains("source") && p.contains("target") && p["source"].is_number_integer() &&
-                          p["target"].is_number_integer(),
-                      InvalidPairsError, path, ": pair ", k, " needs integer \"source\" and \"target\" vertex indices");
-    pairs.push_back({p["source"].get<int>(), p["target"].get<int>(),
-                     p.contains("name") && p["name"].is_string() ? p["name"].get<std::string>() : std::string()});
-  }
-  return pairs;
-}
-
 }  // namespace meshmorph

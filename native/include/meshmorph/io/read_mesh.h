@@ -15,12 +15,20 @@ struct ReadMeshResult {
   std::vector<std::string> notes;
 };
 
-// Reads an OFF, OBJ, PLY or STL file through OpenMesh's readers, keeping the file's vertex order and
+// Reads an OFF, OBJ, PLY or STL file, keeping the file's vertex order and
 // every face as written (also faces a halfedge mesh would refuse, so that validation can see them).
 // Coordinates of text files keep full double precision, and nan or inf coordinates arrive as
 // non-finite values for validation to report. Quads and n-gons are fan-triangulated.
 // @throws IoError naming the file when it is missing, empty, of an unknown format, not of the format
 //         its extension says, malformed or truncated.
+// OFF is read through OpenMesh after a checking pass; OBJ, PLY (ASCII and both binaries) and STL
+// (ASCII and binary) by meshmorph's own readers, which never open another file, allocate at most a
+// small multiple of the file's size and run in time linear in it.
 ReadMeshResult read_mesh(const std::string& path);
+
+// The same for a file's bytes held in memory (what read_mesh reads, and what the fuzz targets feed).
+// @param[in] format  "off", "obj", "ply" or "stl"
+// @throws IoError with one line starting "the file ..." (no name: there is none)
+ReadMeshResult read_mesh_from_buffer(const std::string& bytes, const std::string& format);
 
 }  // namespace meshmorph

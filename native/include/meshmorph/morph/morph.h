@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "meshmorph/io/read_pairs.h"  // read_pairs, for the pairs file a morph takes
 #include "meshmorph/metamesh/pseudo_metamesh.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
@@ -54,9 +55,5 @@ struct MorphResult {
 // @throws InvalidMeshError naming "source" or "target", InvalidPairsError, CancelledError
 MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
                   const std::vector<FeaturePair>& pairs, const MorphOptions& options = {});
-
-// Reads the pairs JSON of DESIGN.md: {"pairs": [{"source": 12, "target": 340, "name": "nose"}, ...]}.
-// @throws IoError (missing or unreadable file, not JSON) and InvalidPairsError (wrong fields), naming the file
-std::vector<FeaturePair> read_pairs(const std::string& path);
 
 }  // namespace meshmorph

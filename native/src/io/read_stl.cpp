@@ -1,0 +1,150 @@
+#include "io/read_stl.h"
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
+
+#include "io/tokens.h"
+#include "meshmorph/error.h"
+
+namespace meshmorph::detail {
+namespace {
+
+constexpr std::size_t kHeaderBytes = 84;  // 80 bytes of text and the triangle count
+constexpr std::size_t kTriangleBytes = 50;
+
+class VertexMerger {
+ public:
+  explicit VertexMerger(PolygonSoup& soup) : soup_(soup) {}
+
+  void add(const Eigen::Vector3d& p) {
+    Key key;
+    for (int k = 0; k < 3; ++k) {
+      const double c = p[k] == 0 ? 0.0 : p[k];  // -0 and 0 are one position
+      std::memcpy(&key[k], &c, sizeof c);       // bits, so that nan is a key like any other
+    }
+    const auto [it, added] = index_.try_emplace(key, static_cast<int>(soup_.points.size()));
+    if (added) soup_.points.push_back(p);
+    soup_.corners.push_back(it->second);
+  }
+
+ private:
+  using Key = std::array<std::uint64_t, 3>;
+  struct Hash {
+    std::size_t operator()(const Key& k) const {
+      return std::hash<std::uint64_t>()(k[0] * 0x9e3779b97f4a7c15ULL ^ (k[1] + 0x632be59bd9b4e019ULL) * 31 ^ k[2]);
+    }
+  };
+  PolygonSoup& soup_;
+  std::unordered_map<Key, int, Hash> index_;
+};
+
+std::uint32_t triangle_count(std::string_view bytes) {
+  std::uint32_t n = 0;
+  for (int k = 3; k >= 0; --k) n = n << 8 | static_cast<unsigned char>(bytes[80 + k]);  // little endian
+  return n;
+}
+
+bool looks_binary(std::string_view bytes) {
+  for (const char c : bytes.substr(0, 512))
+    if (c == '\0') return true;
+  return false;
+}
+
+void expect(Tokens& tokens, std::string_view keyword, std::size_t facet) {
+  const std::string_view word = tokens.next();
+  if (word.empty()) throw IoError(concat("is truncated: facet ", facet, " ends before '", keyword, "'"));
+  if (!same_word(word, keyword))
+    throw IoError(concat("is malformed: facet ", facet, " has ", quoted(word), " where '", keyword, "' belongs"));
+}
+
+}  // namespace
+
+PolygonSoup read_stl_ascii(std::string_view bytes) {
+  PolygonSoup soup;
+  VertexMerger merger(soup);
+  Tokens tokens(bytes);
+  MESHMORPH_REQUIRE(same_word(tokens.next(), "solid"), IoError, "does not start with 'solid' (is it an ASCII STL file?)");
+  tokens.skip_line();  // the solid's name
+  std::size_t facet = 0;
+  for (;;) {
+    const std::string_view word = tokens.next();
+    MESHMORPH_REQUIRE(!word.empty(), IoError, "is truncated: it ends after ", facet, " facets without 'endsolid'");
+    if (same_word(word, "endsolid")) {
+      tokens.skip_line();
+      const std::string_view after = tokens.next();
+      if (after.empty()) break;
+      MESHMORPH_REQUIRE(same_word(after, "solid"), IoError, "is malformed: ", quoted(after), " follows 'endsolid'");
+      tokens.skip_line();
+      continue;
+    }
+    MESHMORPH_REQUIRE(same_word(word, "facet"), IoError, "is malformed: ", quoted(word), " where facet ", facet,
+                      " or 'endsolid' belongs");
+    expect(tokens, "normal", facet);
+    for (int k = 0; k < 3; ++k) tokens.next();  // the normal follows from the corners
+    expect(tokens, "outer", facet);
+    expect(tokens, "loop", facet);
+    for (;;) {
+      const std::string_view corner = tokens.next();
+      if (same_word(corner, "endloop")) break;
+      if (corner.empty()) throw IoError(concat("is truncated: facet ", facet, " is cut short"));
+      if (!same_word(corner, "vertex"))
+        throw IoError(concat("is malformed: facet ", facet, " has ", quoted(corner), " where 'vertex' or 'endloop' belongs"));
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k)
+        MESHMORPH_REQUIRE(parse_double(tokens.next(), p[k]), IoError, "is malformed: a vertex of facet ", facet,
+                          " does not have three numbers");
+      merger.add(p);
+    }
+    expect(tokens, "endfacet", facet);
+    soup.end_polygon();
+    ++facet;
+  }
+  return soup;
+}
+
+PolygonSoup read_stl_binary(std::string_view bytes) {
+  MESHMORPH_REQUIRE(bytes.size() >= kHeaderBytes, IoError, "is too short for a binary STL file (", bytes.size(),
+                    " bytes, less than the 84-byte header)");
+  const std::uint64_t n = triangle_count(bytes);
+  const std::uint64_t expected = kHeaderBytes + kTriangleBytes * n;
+  MESHMORPH_REQUIRE(expected == bytes.size(), IoError, "is not a valid binary STL file: its header declares ", n,
+                    " triangles, which take ", expected, " bytes, but the file has ", bytes.size(), " bytes");
+  PolygonSoup soup;
+  VertexMerger merger(soup);
+  soup.corners.reserve(static_cast<std::size_t>(3 * n));
+  for (std::uint64_t t = 0; t < n; ++t) {
+    const char* record = bytes.data() + kHeaderBytes + kTriangleBytes * t;
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector3d p;
+      for (int k = 0; k < 3; ++k) {
+        std::uint32_t bits = 0;
+        for (int b = 3; b >= 0; --b) bits = bits << 8 | static_cast<unsigned char>(record[12 + 12 * c + 4 * k + b]);
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        p[k] = f;
+      }
+      merger.add(p);
+    }
+    soup.end_polygon();
+  }
+  return soup;
+}
+
+PolygonSoup read_stl(std::string_view bytes) {
+  if (bytes.size() >= kHeaderBytes && kHeaderBytes + kTriangleBytes * std::uint64_t{triangle_count(bytes)} == bytes.size())
+    return read_stl_binary(bytes);
+  Tokens first(bytes);
+  if (same_word(first.next(), "solid")) {
+    // Many binary STL headers start with "solid" too; a damaged one is best described as binary.
+    if (bytes.size() >= kHeaderBytes && looks_binary(bytes)) return read_stl_binary(bytes);
+    return read_stl_ascii(bytes);
+  }
+  MESHMORPH_REQUIRE(bytes.size() >= kHeaderBytes, IoError,
+                    "is not an STL file: it does not start with 'solid' (ASCII) and is shorter than a binary STL's "
+                    "84-byte header");
+  return read_stl_binary(bytes);
+}
+
+}  // namespace meshmorph::detail
