@@ -9,7 +9,8 @@
 
 namespace meshmorph::cli {
 
-// Wrong use of the command line; the message says what is wrong and main prints the usage.
+// Wrong use of the command line; the message names the option and says what is wrong, and main
+// prints it as one line with a pointer to --help.
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -22,7 +23,10 @@ struct Arguments {
 
   bool has(const std::string& name) const { return flags.count(name) || options.count(name); }
   const std::string& value(const std::string& name) const;  // throws UsageError when missing
-  long integer(const std::string& name) const;              // throws UsageError when not an integer
+  // The option as an integer in min .. max; throws UsageError naming the option and the range.
+  long integer(const std::string& name, long min, long max) const;
+  // The option as a finite number (nan and inf refused); throws UsageError naming the option.
+  double number(const std::string& name) const;
 };
 
 // @param[in] words   the words after the subcommand
@@ -31,7 +35,10 @@ struct Arguments {
 Arguments parse_arguments(const std::vector<std::string>& words, const std::set<std::string>& flags,
                           const std::set<std::string>& valued);
 
-// "3,17,42" -> {3, 17, 42}; throws UsageError naming the option on anything else.
+// "3,17,42" -> {3, 17, 42}, each in 0 .. 2147483647; throws UsageError naming the option on anything else.
 std::vector<int> parse_index_list(const std::string& text, const std::string& option);
+
+// Refuses, before any work, an output path whose extension is not a mesh format (off, obj, ply, stl).
+void require_mesh_extension(const std::string& path, const std::string& option);
 
 }  // namespace meshmorph::cli

@@ -3,31 +3,28 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include "arguments.h"
 #include "commands.h"
 #include "meshmorph/error.h"
 #include "meshmorph/io/read_mesh.h"
+#include "meshmorph/io/write_file.h"
 #include "meshmorph/io/write_mesh.h"
 #include "meshmorph/morph/morph.h"
 
 namespace meshmorph::cli {
 namespace {
 
-double number(const Arguments& args, const std::string& name) {
-  try {
-    return std::stod(args.value(name));
-  } catch (const std::exception&) {
-    throw UsageError("--" + name + " expects a number");
-  }
-}
+// A finite number (kept as a function: the morph's options read numbers through it).
+double number(const Arguments& args, const std::string& name) { return args.number(name); }
 
 void create_folder(const std::filesystem::path& folder) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  MESHMORPH_REQUIRE(std::filesystem::is_directory(folder), IoError, folder.string(), ": cannot create the folder");
+  std::error_code is_folder_ec;
+  MESHMORPH_REQUIRE(std::filesystem::is_directory(folder, is_folder_ec), IoError, folder.string(),
+                    ": cannot create the folder", ec ? " (" + ec.message() + ")" : std::string());
 }
 
 // Each intermediate mesh as NAME.obj; a simplified mesh's input indices as NAME_index.txt, one a line.
@@ -36,9 +33,9 @@ void write_stages(const std::filesystem::path& folder, const std::vector<MorphSt
   for (const MorphStage& stage : stages) {
     write_mesh((folder / (stage.name + ".obj")).string(), stage.mesh.V, stage.mesh.F);
     if (stage.index.empty()) continue;
-    std::ofstream index(folder / (stage.name + "_index.txt"));
-    for (const int i : stage.index) index << i << '\n';
-    MESHMORPH_REQUIRE(index.good(), IoError, (folder / (stage.name + "_index.txt")).string(), ": cannot write the file");
+    std::string index;
+    for (const int i : stage.index) index += std::to_string(i) + '\n';
+    write_file((folder / (stage.name + "_index.txt")).string(), index);
   }
 }
 
@@ -50,14 +47,23 @@ int run_morph(const std::vector<std::string>& words) {
   const std::string& source_path = args.positional[0];
   const std::string& target_path = args.positional[1];
   const std::filesystem::path out = args.value("out");
-  const long frames = args.has("frames") ? args.integer("frames") : 0;
-  if (frames < 0 || frames == 1 || frames > 10000) throw UsageError("--frames must be 0 or 2 to 10000");
+  const long frames = args.has("frames") ? args.integer("frames", 0, 1000) : 0;
+  if (frames == 1) throw UsageError("--frames must be 0 (none) or 2 to 1000 (the first is t = 0, the last t = 1)");
   MorphOptions options;
-  if (args.has("steps")) options.align.steps = static_cast<int>(args.integer("steps"));
-  if (args.has("radius")) options.align.support_radius = number(args, "radius");
+  if (args.has("steps")) options.align.steps = static_cast<int>(args.integer("steps", 1, 1000));
+  if (args.has("radius")) {
+    // In the map's units (chord on the unit sphere, whose diameter is 2; the unit disk's radius):
+    // 4 already covers the whole domain, and a tiny radius only divides by nearly zero.
+    options.align.support_radius = number(args, "radius");
+    if (!(options.align.support_radius >= 0.01 && options.align.support_radius <= 4))
+      throw UsageError("--radius must be from 0.01 to 4 (the support radius on the unit sphere or disk), not '" +
+                       args.value("radius") + "'");
+  }
   if (args.has("max-error")) {
-    options.metamesh.max_error_percent = number(args, "max-error");
-    if (options.metamesh.max_error_percent < 0) throw UsageError("--max-error must be 0 (off) or a positive percentage");
+    const double e = options.metamesh.max_error_percent = number(args, "max-error");
+    if (!(e == 0 || (e >= 0.01 && e <= 100)))
+      throw UsageError("--max-error must be 0 (off) or a percentage from 0.01 to 100, not '" + args.value("max-error") +
+                       "'");
   }
 
   options.keep_stages = args.has("stages");
@@ -88,9 +94,7 @@ int run_morph(const std::vector<std::string>& words) {
   result.report["source_file"] = source_path;
   result.report["target_file"] = target_path;
   result.report["notes"] = {{"source", source.notes}, {"target", target.notes}};
-  std::ofstream report(out / "report.json");
-  MESHMORPH_REQUIRE(report.good(), IoError, (out / "report.json").string(), ": cannot open the file for writing");
-  report << result.report.dump(2) << '\n';
+  write_file((out / "report.json").string(), result.report.dump(2) + '\n');
 
   if (args.has("json")) {
     std::cout << result.report.dump(2) << '\n';

@@ -1,12 +1,12 @@
 // meshmorph param MESH [--method METHOD] --out OUT.obj [--report R.json] [--json]
 
-#include <fstream>
 #include <iostream>
 
 #include "arguments.h"
 #include "commands.h"
 #include "meshmorph/error.h"
 #include "meshmorph/io/read_mesh.h"
+#include "meshmorph/io/write_file.h"
 #include "meshmorph/io/write_mesh.h"
 #include "meshmorph/parameterize/parameterize.h"
 
@@ -17,6 +17,7 @@ int run_param(const std::vector<std::string>& words) {
   if (args.positional.size() != 1) throw UsageError("param takes exactly one mesh file");
   const std::string& path = args.positional[0];
   const std::string& out_path = args.value("out");
+  require_mesh_extension(out_path, "out");
   ParamMethod method = ParamMethod::kDefault;
   try {
     if (args.has("method")) method = parse_param_method(args.value("method"));
@@ -35,9 +36,7 @@ int run_param(const std::vector<std::string>& words) {
   result.report["notes"] = input.notes;
   write_mesh(out_path, result.P, input.mesh.F);
   if (args.has("report")) {
-    std::ofstream report(args.value("report"));
-    MESHMORPH_REQUIRE(report.good(), IoError, args.value("report"), ": cannot open the file for writing");
-    report << result.report.dump(2) << '\n';
+    write_file(args.value("report"), result.report.dump(2) + '\n');
   }
   if (args.has("json")) {
     std::cout << result.report.dump(2) << '\n';

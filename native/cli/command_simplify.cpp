@@ -1,7 +1,6 @@
 // meshmorph simplify MESH --vertices N --out OUT [--keep i,j,k] [--collapses LOG.json] [--json]
 
 #include <chrono>
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +9,7 @@
 #include "commands.h"
 #include "meshmorph/error.h"
 #include "meshmorph/io/read_mesh.h"
+#include "meshmorph/io/write_file.h"
 #include "meshmorph/io/write_mesh.h"
 #include "meshmorph/simplify/simplify.h"
 
@@ -22,10 +22,7 @@ void write_collapse_log(const std::string& path, const SimplifyResult& result) {
   log["original_index"] = result.original_index;
   auto& collapses = log["collapses"] = nlohmann::json::array();
   for (const EdgeCollapse& c : result.collapses) collapses.push_back({c.removed, c.kept, c.left, c.right});
-  std::ofstream out(path);
-  MESHMORPH_REQUIRE(out.good(), IoError, path, ": cannot open the file for writing");
-  out << log.dump() << '\n';
-  MESHMORPH_REQUIRE(out.good(), IoError, path, ": cannot write the file");
+  write_file(path, log.dump() + '\n');
 }
 
 }  // namespace
@@ -34,9 +31,9 @@ int run_simplify(const std::vector<std::string>& words) {
   const Arguments args = parse_arguments(words, {"json"}, {"vertices", "out", "keep", "collapses"});
   if (args.positional.size() != 1) throw UsageError("simplify takes exactly one mesh file");
   const std::string& path = args.positional[0];
-  const long vertices = args.integer("vertices");
-  if (vertices < 4) throw UsageError("--vertices must be at least 4");
+  const long vertices = args.integer("vertices", 4, 2147483647L);
   const std::string& out_path = args.value("out");
+  require_mesh_extension(out_path, "out");
 
   SimplifyOptions options;
   options.target_vertices = static_cast<std::size_t>(vertices);

@@ -2,7 +2,9 @@
 // and the problem, with an exit status below 128; no exception escapes main.
 
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -22,9 +24,12 @@ constexpr const char* kUsageText =
     "      simplify by edge collapses to N vertices, keeping topology and the listed vertices\n"
     "  param MESH [--method elrp|tutte|mvc|harmonic|curvature|alexa] --out OUT.obj [--report R.json] [--json]\n"
     "      map onto the unit disk (u v 0) or sphere; default ELRP for disks, curvature for closed meshes\n"
-    "  morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K] [--json]\n"
+    "  morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--frames N] [--radius R] [--steps K]\n"
+    "        [--max-error PERCENT] [--stages DIR] [--json]\n"
     "      one mesh in both shapes: OUTDIR/metamesh_source.obj, metamesh_target.obj, report.json, frames\n"
     "\n"
+    "Ranges: --vertices 4 or more, --steps 1 to 1000, --radius 0.01 to 4, --max-error 0 or 0.01 to 100,\n"
+    "--frames 0 or 2 to 1000.\n"
     "Meshes: .off, .obj, .ply, .stl. Exit status: 0 ok, 2 usage, 3 unreadable file, 4 unsupported mesh,\n"
     "5 a baseline map folded (its output is still written).\n";
 
@@ -45,7 +50,8 @@ int main(int argc, char** argv) {
     }
     throw UsageError(command.empty() ? "no command given" : "unknown command '" + command + "'");
   } catch (const UsageError& e) {
-    std::cerr << "meshmorph: " << e.what() << "\n\n" << kUsageText;
+    // One line: the reason names the option; the usage text would bury it.
+    std::cerr << "meshmorph: " << e.what() << " (see 'meshmorph --help')\n";
     return kUsage;
   } catch (const meshmorph::IoError& e) {
     std::cerr << "meshmorph: " << e.what() << '\n';
@@ -56,6 +62,14 @@ int main(int argc, char** argv) {
   } catch (const meshmorph::InvalidMeshError& e) {
     std::cerr << "meshmorph: " << e.what() << '\n';
     return kInvalidMesh;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the system refuses (too long, no permission): a file problem.
+    const std::string path = e.path1().empty() ? std::string() : e.path1().string() + ": ";
+    std::cerr << "meshmorph: " << path << e.code().message() << '\n';
+    return kIoError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "meshmorph: out of memory (the inputs are too large for this machine)\n";
+    return kInternalError;
   } catch (const std::exception& e) {
     std::cerr << "meshmorph: internal error: " << e.what() << '\n';
     return kInternalError;
