@@ -9,7 +9,7 @@ add_library(meshmorph_core STATIC
   src/detail/openmesh_mesh.cpp
   src/io/read_mesh.cpp
   src/io/write_mesh.cpp
-  src/io/text_scan.cpp
+  src/io/read_off.cpp
   src/io/mesh_format.cpp
   src/io/tokens.cpp
   src/io/read_obj.cpp

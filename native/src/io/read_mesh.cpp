@@ -1,55 +1,21 @@
 #include "meshmorph/io/read_mesh.h"
 
-#include <OpenMesh/Core/IO/IOManager.hh>
-#include <OpenMesh/Core/IO/MeshIO.hh>
-
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "io/mesh_format.h"
 #include "io/polygon_soup.h"
-#include "io/quiet_openmesh.h"
-#include "io/raw_importer.h"
 #include "io/read_obj.h"
+#include "io/read_off.h"
 #include "io/read_ply.h"
 #include "io/read_stl.h"
-#include "io/text_scan.h"
 #include "meshmorph/error.h"
 
 namespace meshmorph {
 namespace {
 
-// OFF goes through the scan (exact coordinates, checked counts, held up under fuzzing) and then
-// OpenMesh's reader on the scan's cleaned text; OBJ, PLY and STL have readers of their own.
-detail::PolygonSoup read_off(const std::string& bytes) {
-  const detail::TextScan scan = detail::scan_off(bytes);
-  MESHMORPH_REQUIRE(scan.problem.empty(), IoError, scan.problem);
-  detail::RawImporter importer;
-  OpenMesh::IO::Options options;
-  bool ok = false;
-  {
-    detail::QuietOpenMesh quiet;
-    std::istringstream in(scan.text);
-    ok = OpenMesh::IO::IOManager().read(in, "off", importer, options);
-  }
-  MESHMORPH_REQUIRE(ok, IoError, "cannot be read as off (it is malformed or truncated)");
-  MESHMORPH_REQUIRE(importer.points.size() == scan.coordinates.size(), IoError, "is malformed: ",
-                    scan.coordinates.size(), " vertices are written but ", importer.points.size(), " could be read");
-  MESHMORPH_REQUIRE(importer.polygons.size() == static_cast<std::size_t>(scan.declared_faces), IoError,
-                    "is malformed: its header declares ", scan.declared_faces, " faces but ", importer.polygons.size(),
-                    " could be read");
-  detail::PolygonSoup soup;
-  soup.points = scan.coordinates;  // full precision, non-finite values kept
-  for (const auto& polygon : importer.polygons) {
-    soup.corners.insert(soup.corners.end(), polygon.begin(), polygon.end());
-    soup.end_polygon();
-  }
-  return soup;
-}
-
 detail::PolygonSoup read_soup(const std::string& bytes, const std::string& format) {
-  if (format == "off") return read_off(bytes);
+  if (format == "off") return detail::read_off(bytes);
   if (format == "obj") return detail::read_obj(bytes);
   if (format == "ply") return detail::read_ply(bytes);
   if (format == "stl") return detail::read_stl(bytes);

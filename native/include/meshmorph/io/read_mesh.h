@@ -21,9 +21,9 @@ struct ReadMeshResult {
 // non-finite values for validation to report. Quads and n-gons are fan-triangulated.
 // @throws IoError naming the file when it is missing, empty, of an unknown format, not of the format
 //         its extension says, malformed or truncated.
-// OFF is read through OpenMesh after a checking pass; OBJ, PLY (ASCII and both binaries) and STL
-// (ASCII and binary) by meshmorph's own readers, which never open another file, allocate at most a
-// small multiple of the file's size and run in time linear in it.
+// Every format is read by meshmorph's own reader (OpenMesh's crashed, hung or exhausted memory on
+// damaged files): OFF, OBJ, PLY (ASCII and both binaries), STL (ASCII and binary). They never open
+// another file, allocate at most a small multiple of the file's size and run in time linear in it.
 ReadMeshResult read_mesh(const std::string& path);
 
 // The same for a file's bytes held in memory (what read_mesh reads, and what the fuzz targets feed).
