@@ -15,6 +15,7 @@ option(MESHMORPH_PYTHON "Build the pybind11 module into addon/meshmorph" ON)
 option(MESHMORPH_TESTS "Build the GoogleTest suite" ON)
 option(MESHMORPH_BENCH "Build the benchmarks in native/bench" ON)
 option(MESHMORPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MESHMORPH_FUZZ "Build only the libFuzzer targets of native/fuzz (clang++; see tools/fuzz.sh)" OFF)
 
 if(MESHMORPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
