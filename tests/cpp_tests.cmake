@@ -5,6 +5,9 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_factory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/read_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/write_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/write_file.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/read_pairs.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/io/regressions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/validate/validate_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/normalize/normalize.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simplify/simplify.cpp
@@ -21,5 +24,6 @@ add_executable(meshmorph_tests
 target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)
 target_compile_options(meshmorph_tests PRIVATE -Wall -Wextra)
-target_compile_definitions(meshmorph_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}")
+target_compile_definitions(meshmorph_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
+  MESHMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(meshmorph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

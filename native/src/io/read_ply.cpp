@@ -83,7 +83,10 @@ Header read_header(std::string_view bytes) {
     std::size_t end = bytes.find('\n', pos);
     if (end == std::string_view::npos) end = bytes.size();
     const std::string_view line = bytes.substr(pos, end - pos);  // a '\r' of CRLF is whitespace to words_of
-    pos = end < bytes.size() ? end + 1 : end;
+    // A header always ends with a line break after end_header: a last line without one was cut.
+    MESHMORPH_REQUIRE(end < bytes.size(), IoError, first ? "does not start with a PLY header ('ply' line)"
+                                                         : "has a PLY header without an end_header line (is it truncated?)");
+    pos = end + 1;
     const std::vector<std::string_view> w = words_of(line);
     if (first) {
       MESHMORPH_REQUIRE(w.size() == 1 && w[0] == "ply", IoError, "does not start with a PLY header ('ply' line)");
@@ -154,15 +157,17 @@ class Body {
   std::size_t remaining() const { return format_ == Format::kAscii ? words_.remaining() : bytes_.size() - pos_; }
   bool ascii() const { return format_ == Format::kAscii; }
 
-  // False at the end of the file or, in ASCII, on a word that is not a number of that type.
-  bool read(Type type, Value& value) {
+  enum Read { kRead, kEnd, kNotANumber };
+
+  Read read(Type type, Value& value) {
     if (format_ == Format::kAscii) {
       const std::string_view word = words_.next();
+      if (word.empty()) return kEnd;
       value.integer = is_integer(type);
-      return value.integer ? parse_int64(word, value.i) : parse_double(word, value.d);
+      return (value.integer ? parse_int64(word, value.i) : parse_double(word, value.d)) ? kRead : kNotANumber;
     }
     const std::size_t n = size_of(type);
-    if (bytes_.size() - pos_ < n) return false;
+    if (bytes_.size() - pos_ < n) return kEnd;
     std::uint64_t bits = 0;
     for (std::size_t k = 0; k < n; ++k) {
       const auto byte = static_cast<unsigned char>(bytes_[pos_ + (format_ == Format::kBigEndian ? k : n - 1 - k)]);
@@ -186,7 +191,7 @@ class Body {
       }
       case Type::kFloat64: std::memcpy(&value.d, &bits, sizeof value.d); break;
     }
-    return true;
+    return kRead;
   }
 
   // Skips `count` values of one type; false when fewer are left.
@@ -213,6 +218,14 @@ std::uint64_t smallest_record(const Element& element, bool ascii) {
   std::uint64_t size = 0;
   for (const Property& p : element.properties) size += ascii ? 1 : size_of(p.list ? p.count_type : p.type);
   return size;
+}
+
+// Throws for a value that could not be read: the file ends, or (ASCII) the word is not a number.
+void require_read(Body::Read read, const char* what, std::uint64_t record, const Element& element) {
+  if (read == Body::kEnd)
+    throw IoError(concat("is truncated: ", what, record, " of ", element.count, " ", quoted(element.name), " records is cut short"));
+  if (read == Body::kNotANumber)
+    throw IoError(concat("is malformed: ", what, record, " has a value that is not a number of its property's type"));
 }
 
 void read_element(const Element& element, Body& body, PolygonSoup& soup) {
@@ -247,26 +260,23 @@ void read_element(const Element& element, Body& body, PolygonSoup& soup) {
     for (std::size_t k = 0; k < element.properties.size(); ++k) {
       const Property& p = element.properties[k];
       if (!p.list) {
-        MESHMORPH_REQUIRE(body.read(p.type, value), IoError, "is truncated or malformed: ", what, r, " of ",
-                          quoted(element.name), " is cut short or not a number");
+        require_read(body.read(p.type, value), what, r, element);
         for (int c = 0; c < 3; ++c)
           if (xyz[c] == static_cast<int>(k)) point[c] = value.as_double();
         continue;
       }
-      MESHMORPH_REQUIRE(body.read(p.count_type, value), IoError, "is truncated or malformed: ", what, r, " of ",
-                        quoted(element.name), " has no list count");
+      require_read(body.read(p.count_type, value), what, r, element);
       MESHMORPH_REQUIRE(value.i >= 0, IoError, "is malformed: ", what, r, " has a list of ", value.i, " entries");
       const auto n = static_cast<std::uint64_t>(value.i);
       const std::uint64_t item = body.ascii() ? 1 : size_of(p.type);
       MESHMORPH_REQUIRE(n <= body.remaining() / item, IoError, "is truncated or malformed: ", what, r, " has a list of ",
                         n, " entries, more than the rest of the file holds");
       if (static_cast<int>(k) != indices) {
-        MESHMORPH_REQUIRE(body.skip(p.type, n), IoError, "is truncated: ", what, r, " is cut short");
+        if (!body.skip(p.type, n)) require_read(Body::kEnd, what, r, element);
         continue;
       }
       for (std::uint64_t c = 0; c < n; ++c) {
-        MESHMORPH_REQUIRE(body.read(p.type, value), IoError, "is truncated or malformed: face ", r,
-                          " is cut short or has an index that is not an integer");
+        require_read(body.read(p.type, value), what, r, element);
         MESHMORPH_REQUIRE(value.i >= INT_MIN && value.i <= INT_MAX, IoError, "is malformed: face ", r,
                           " refers to vertex ", value.i, ", beyond meshmorph's limit of ", INT_MAX);
         soup.corners.push_back(static_cast<int>(value.i));

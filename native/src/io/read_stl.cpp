@@ -52,11 +52,17 @@ bool looks_binary(std::string_view bytes) {
   return false;
 }
 
+// A wrong word that is the file's last was cut there: that is a truncation, not a malformed file.
+[[noreturn]] void wrong_word(const Tokens& tokens, std::string_view word, std::size_t facet, const std::string& expected) {
+  if (word.empty() || tokens.remaining() == 0)
+    throw IoError(concat("is truncated: the file ends inside facet ", facet));
+  throw IoError(concat("is malformed: facet ", facet, " has ", quoted(word), " where ", expected, " belongs"));
+}
+
 void expect(Tokens& tokens, std::string_view keyword, std::size_t facet) {
   const std::string_view word = tokens.next();
-  if (word.empty()) throw IoError(concat("is truncated: facet ", facet, " ends before '", keyword, "'"));
-  if (!same_word(word, keyword))
-    throw IoError(concat("is malformed: facet ", facet, " has ", quoted(word), " where '", keyword, "' belongs"));
+  if (word.empty()) throw IoError(concat("is truncated: the file ends inside facet ", facet));
+  if (!same_word(word, keyword)) wrong_word(tokens, word, facet, concat("'", keyword, "'"));
 }
 
 }  // namespace
@@ -79,8 +85,7 @@ PolygonSoup read_stl_ascii(std::string_view bytes) {
       tokens.skip_line();
       continue;
     }
-    MESHMORPH_REQUIRE(same_word(word, "facet"), IoError, "is malformed: ", quoted(word), " where facet ", facet,
-                      " or 'endsolid' belongs");
+    if (!same_word(word, "facet")) wrong_word(tokens, word, facet, "'facet' or 'endsolid'");
     expect(tokens, "normal", facet);
     for (int k = 0; k < 3; ++k) tokens.next();  // the normal follows from the corners
     expect(tokens, "outer", facet);
@@ -88,13 +93,12 @@ PolygonSoup read_stl_ascii(std::string_view bytes) {
     for (;;) {
       const std::string_view corner = tokens.next();
       if (same_word(corner, "endloop")) break;
-      if (corner.empty()) throw IoError(concat("is truncated: facet ", facet, " is cut short"));
-      if (!same_word(corner, "vertex"))
-        throw IoError(concat("is malformed: facet ", facet, " has ", quoted(corner), " where 'vertex' or 'endloop' belongs"));
+      if (!same_word(corner, "vertex")) wrong_word(tokens, corner, facet, "'vertex' or 'endloop'");
       Eigen::Vector3d p;
-      for (int k = 0; k < 3; ++k)
-        MESHMORPH_REQUIRE(parse_double(tokens.next(), p[k]), IoError, "is malformed: a vertex of facet ", facet,
-                          " does not have three numbers");
+      for (int k = 0; k < 3; ++k) {
+        const std::string_view number = tokens.next();
+        if (!parse_double(number, p[k])) wrong_word(tokens, number, facet, "a vertex coordinate");
+      }
       merger.add(p);
     }
     expect(tokens, "endfacet", facet);
