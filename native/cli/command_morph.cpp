@@ -67,6 +67,9 @@ int run_morph(const std::vector<std::string>& words) {
   }
 
   options.keep_stages = args.has("stages");
+  // The folders first: a name the system refuses fails now, not after the morph's minutes.
+  create_folder(out);
+  if (args.has("stages")) create_folder(args.value("stages"));
 
   const ReadMeshResult source = read_mesh(source_path);
   const ReadMeshResult target = read_mesh(target_path);
@@ -82,7 +85,6 @@ int run_morph(const std::vector<std::string>& words) {
     throw InvalidMeshError(message);
   }
 
-  create_folder(out);
   write_mesh((out / "metamesh_source.obj").string(), result.source, result.F);
   write_mesh((out / "metamesh_target.obj").string(), result.target, result.F);
   for (long k = 0; k < frames; ++k) {

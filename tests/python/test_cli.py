@@ -224,5 +224,99 @@ def test_errors_are_one_line_with_small_exit_codes(tmp_path):
         assert result.returncode == status, (args, result.stderr)
         first_line = result.stderr.splitlines()[0]
         assert words in first_line, (args, result.stderr)
-        if status != 2:  # usage errors add the usage text after the one-line reason
-            assert result.stderr.count("\n") == 1
+        assert result.stderr.count("\n") == 1, (args, result.stderr)
+
+
+# Argument lines a user can type, each with its exit status and the words of its one stderr line
+# (issue 12: each used to print the usage text, run for minutes, or say "internal error").
+MORPH_OPTION_LINES = [
+    (["--steps", "0"], "--steps must be from 1 to 1000"),
+    (["--steps", "1001"], "--steps must be from 1 to 1000"),
+    (["--steps", "99999999999999999999"], "--steps expects an integer from 1 to 1000"),
+    (["--steps", "2.5"], "--steps expects an integer"),
+    (["--radius", "nan"], "--radius must be a finite number"),
+    (["--radius", "inf"], "--radius must be a finite number"),
+    (["--radius", "1e-300"], "--radius must be from 0.01 to 4"),
+    (["--radius", "0"], "--radius must be from 0.01 to 4"),
+    (["--radius", "-1"], "--radius must be from 0.01 to 4"),
+    (["--radius", "1e999"], "--radius must be a finite number"),
+    (["--radius", "2x"], "--radius expects a number"),
+    (["--max-error", "nan"], "--max-error must be a finite number"),
+    (["--max-error", "-inf"], "--max-error must be a finite number"),
+    (["--max-error", "1e-300"], "--max-error must be 0 (off) or a percentage from 0.01 to 100"),
+    (["--max-error", "0.001"], "--max-error must be 0 (off) or a percentage from 0.01 to 100"),
+    (["--max-error", "101"], "--max-error must be 0 (off) or a percentage from 0.01 to 100"),
+    (["--max-error", "-1"], "--max-error must be 0 (off) or a percentage from 0.01 to 100"),
+    (["--frames", "1"], "--frames must be 0 (none) or 2 to 1000"),
+    (["--frames", "1001"], "--frames must be from 0 to 1000"),
+    (["--frames", "-2"], "--frames must be from 0 to 1000"),
+    (["--frames", "nan"], "--frames expects an integer"),
+]
+
+
+@pytest.mark.parametrize("option,words", MORPH_OPTION_LINES, ids=[" ".join(o) for o, _ in MORPH_OPTION_LINES])
+def test_morph_options_are_range_checked_in_one_line(tmp_path, option, words):
+    result = run("morph", "a.off", "b.off", "--pairs", "p.json", "--out", tmp_path / "out", *option)
+    assert result.returncode == 2, result.stderr
+    assert result.stderr.count("\n") == 1, result.stderr
+    assert words in result.stderr and result.stderr.endswith("(see 'meshmorph --help')\n"), result.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_argument_lines_give_one_line_and_no_internal_error(tmp_path):
+    V, F = icosphere(2)
+    ball = write(tmp_path, "ball.off", V, F)
+    folder = tmp_path / "folder.json"
+    folder.mkdir()
+    long_name = tmp_path / ("a" * 300 + ".obj")
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    cases = [
+        (["simplify", ball, "--vertices", "3", "--out", tmp_path / "o.off"], 2, "--vertices must be from 4 to"),
+        (["simplify", ball, "--vertices", "1e3", "--out", tmp_path / "o.off"], 2, "--vertices expects an integer"),
+        (["simplify", ball, "--vertices", "10", "--out", tmp_path / "o.txt"], 2, "--out must name a .off, .obj"),
+        (["simplify", ball, "--vertices", "10", "--keep", "-1", "--out", tmp_path / "o.off"], 2, "--keep: vertex index"),
+        (["simplify", ball, "--vertices", "10", "--keep", "99999999999", "--out", tmp_path / "o.off"], 2,
+         "--keep: vertex index '99999999999' is not in 0 to 2147483647"),
+        (["simplify", ball, "--vertices", "10", "--keep", "1,x", "--out", tmp_path / "o.off"], 2, "--keep expects"),
+        (["simplify", ball, "--vertices", "10", "--out", long_name], 3, "File name too long"),
+        (["param", ball, "--out", long_name], 3, "File name too long"),
+        (["param", ball, "--out", tmp_path / "map.obj", "--report", tmp_path / "nowhere" / "r.json"], 3,
+         "r.json: cannot open the file for writing (No such file or directory)"),
+        (["morph", ball, ball, "--pairs", folder, "--out", tmp_path / "m"], 3, "folder.json: is a folder, not a pairs file"),
+        (["morph", ball, ball, "--pairs", "p.json", "--out", tmp_path / ("b" * 300)], 3, "cannot create the folder"),
+        (["morph", ball, ball, "--pairs", "p.json", "--out", a_file / "sub"], 3, "cannot create the folder"),
+        (["info", ball, "--frobnicate"], 2, "unknown option '--frobnicate'"),
+        (["info"], 2, "info takes exactly one mesh file"),
+        ([], 2, "no command given"),
+    ]
+    for args, status, words in cases:
+        result = run(*args)
+        assert result.returncode == status, (args, result.stderr)
+        assert result.stderr.count("\n") == 1, (args, result.stderr)
+        assert words in result.stderr and "internal error" not in result.stderr, (args, result.stderr)
+        if status == 2:
+            assert result.stderr.endswith("(see 'meshmorph --help')\n"), (args, result.stderr)
+    assert len([p for p in tmp_path.iterdir() if p.name.startswith("aaaa")]) == 0
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".meshmorph-")] == []
+
+
+def test_regression_files_through_the_cli(tmp_path):
+    """Every mesh of tests/data/regressions/ gives its expected outcome on the command line too: one line."""
+    folder = pathlib.Path(__file__).resolve().parents[1] / "data" / "regressions"
+    for line in (folder / "expected.txt").read_text().splitlines():
+        if not line or line.startswith("#"):
+            continue
+        name, outcome = line.split("  ", 1)
+        if name.endswith(".json"):
+            continue
+        result = run("info", folder / name, "--json")
+        if outcome.startswith("error "):
+            assert result.returncode == 3, (name, result.stderr)
+            assert result.stderr.startswith(f"meshmorph: {folder / name}: the file "), (name, result.stderr)
+            assert outcome[6:] in result.stderr and result.stderr.count("\n") == 1, (name, result.stderr)
+        else:
+            assert result.returncode in (0, 4), (name, result.stderr)  # read; the mesh may be unsupported
+            _, vertices, faces = outcome.split()
+            report = json.loads(result.stdout)
+            assert (report["vertices"], report["faces"]) == (int(vertices), int(faces)), (name, report)
