@@ -20,6 +20,7 @@ cmake --build build -j"$jobs"
 ./build/native/bench/meshmorph_bench_simplify --quick
 ./build/native/bench/meshmorph_bench_param --quick
 ./build/native/bench/meshmorph_bench_morph --quick
+./tools/fuzz.sh 30  # every reader, the pairs JSON and validate_mesh under libFuzzer, 30 s each
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHMORPH_SANITIZE=ON \
   -DMESHMORPH_PYTHON=OFF -DMESHMORPH_BENCH=OFF
