@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <random>
 
@@ -359,6 +361,133 @@ TEST(ReadMesh, RealQuadMeshIsTriangulatedWithANote) {
   EXPECT_EQ(torus.mesh.F.rows(), 46);
   ASSERT_FALSE(torus.notes.empty());
   EXPECT_NE(torus.notes.front().find("23 polygons"), std::string::npos) << torus.notes.front();
+}
+
+
+// A binary PLY of the tetrahedron above, with the given types and byte order, built byte by byte
+// here (not by our writer) so that the reader is checked against the format, not against itself.
+template <typename Coordinate, typename Count, typename Index>
+std::string binary_ply(bool big_endian, const char* coordinate, const char* count, const char* index) {
+  std::string out = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\ncomment skipped elements and properties around the ones read\nelement material 2\n"
+                    "property uchar red\nproperty list uchar float weights\nelement vertex 4\nproperty " +
+                    coordinate + " z\nproperty " + coordinate + " y\nproperty short flags\nproperty " + coordinate +
+                    " x\nelement face 4\nproperty uchar tag\nproperty list " + count + " " + index +
+                    " vertex_indices\nend_header\n";
+  const auto put = [&](auto value) {
+    char bytes[sizeof value];
+    std::memcpy(bytes, &value, sizeof value);
+    if (big_endian) std::reverse(bytes, bytes + sizeof value);
+    out.append(bytes, sizeof value);
+  };
+  put(std::uint8_t{1});
+  put(std::uint8_t{2});
+  put(1.5f);
+  put(2.5f);
+  put(std::uint8_t{3});
+  put(std::uint8_t{0});
+  const int V[4][3] = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0}, {0, 0, 4}};
+  for (const auto& v : V) {
+    put(static_cast<Coordinate>(v[2]));
+    put(static_cast<Coordinate>(v[1]));
+    put(std::int16_t{-7});
+    put(static_cast<Coordinate>(v[0]));
+  }
+  const int F[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for (const auto& f : F) {
+    put(std::uint8_t{9});
+    put(static_cast<Count>(3));
+    for (const int i : f) put(static_cast<Index>(i));
+  }
+  return out;
+}
+
+TEST(ReadMesh, BinaryPlyOfEveryByteOrderAndTypeReadsTheTetrahedron) {
+  TempDir dir;
+  MatrixX3d V(4, 3);
+  V << 0, 0, 0, 2, 0, 0, 0, 3, 0, 0, 0, 4;
+  MatrixX3i F(4, 3);
+  F << 0, 2, 1, 0, 1, 3, 1, 2, 3, 0, 3, 2;
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"le_float_uchar_int.ply", binary_ply<float, std::uint8_t, std::int32_t>(false, "float", "uchar", "int")},
+      {"be_float_uchar_int.ply", binary_ply<float, std::uint8_t, std::int32_t>(true, "float", "uchar", "int")},
+      {"le_double_uint_ushort.ply", binary_ply<double, std::uint32_t, std::uint16_t>(false, "double", "uint", "ushort")},
+      {"be_int8_short_uint8.ply", binary_ply<std::int8_t, std::int16_t, std::uint8_t>(true, "int8", "int16", "uint8")},
+      {"be_uchar_char_uint.ply", binary_ply<std::uint8_t, std::int8_t, std::uint32_t>(true, "uchar", "char", "uint32")},
+  };
+  for (const auto& [name, bytes] : files) {
+    SCOPED_TRACE(name);
+    write_text(dir.file(name), bytes);
+    const ReadMeshResult read = read_mesh(dir.file(name));
+    EXPECT_EQ(read.mesh.V, V);
+    EXPECT_EQ(read.mesh.F, F);
+    // The same bytes from memory give the same mesh.
+    const ReadMeshResult buffered = read_mesh_from_buffer(bytes, "ply");
+    EXPECT_EQ(buffered.mesh.V, V);
+    EXPECT_EQ(buffered.mesh.F, F);
+  }
+}
+
+TEST(ReadMesh, AsciiPlyWithFacesFirstCrlfAndVertexIndexReads) {
+  TempDir dir;
+  const std::string path = dir.file("faces_first.ply");
+  write_text(path, "ply\r\nformat ascii 1.0\r\nelement face 2\r\nproperty list uchar int vertex_index\r\n"
+                   "element vertex 4\r\nproperty double x\r\nproperty double y\r\nproperty double z\r\n"
+                   "property uchar red\r\nend_header\r\n3 0 1 2\r\n4 0 2 3 1\r\n"
+                   "0 0 0 1\r\n1 0 0 2\r\n0.1 1 0 3\r\n-1e-3 2 0 4\r\n");
+  const ReadMeshResult read = read_mesh(path);
+  ASSERT_EQ(read.mesh.V.rows(), 4);
+  EXPECT_EQ(read.mesh.V(3, 0), -1e-3);  // ASCII PLY keeps full double precision
+  EXPECT_EQ(read.mesh.V(2, 0), 0.1);
+  EXPECT_EQ(read.mesh.F.rows(), 3);
+  EXPECT_EQ(read.polygons_triangulated, 1u);
+}
+
+TEST(ReadMesh, BinaryStlWithAWrongCountSaysSo) {
+  // Once "holds no vertices (is it a stl file?)".
+  std::string bytes(84 + 50, '\0');
+  bytes[80] = 2;  // two triangles declared, one present
+  try {
+    read_mesh_from_buffer(bytes, "stl");
+    ADD_FAILURE() << "a wrong triangle count was accepted";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "the file is not a valid binary STL file: its header declares 2 triangles, which take 184 bytes, but the "
+              "file has 134 bytes");
+  }
+}
+
+TEST(ReadMesh, ObjNeverOpensItsMaterialLibrary) {
+  // A material library that is a FIFO with no writer: opening it would block for ever.
+  TempDir dir;
+  const std::string fifo = dir.file("materials.mtl");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const std::string path = dir.file("with_mtllib.obj");
+  write_text(path, "mtllib " + fifo + "\nmtllib materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n");
+  EXPECT_EXIT(
+      {
+        alarm(5);
+        std::_Exit(read_mesh(path).mesh.F.rows() == 1 ? 0 : 1);
+      },
+      ::testing::ExitedWithCode(0), "");
+}
+
+TEST(ReadMesh, EveryMessageIsOneLine) {
+  // Control characters and line breaks from the file never reach a message.
+  for (const auto& [bytes, format] : std::vector<std::pair<std::string, std::string>>{
+           {"ply\nformat \x01\x02\r\rbinary 1.0\nend_header\n", "ply"},
+           {"ply\nformat ascii 1.0\nfoo\r\rbar\nend_header\n", "ply"},
+           {"solid x\nfacet normal 0 0 0 outer loop vertex 1 2 \x1b[31m\n", "stl"},
+           {"v 0 0 0\nf 1 2 \x7f\x01\n", "obj"},
+           {"\x01OFF\r\n", "off"}}) {
+    try {
+      read_mesh_from_buffer(bytes, format);
+      ADD_FAILURE() << "accepted " << bytes;
+    } catch (const IoError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.find_first_of("\n\r\x01\x02\x1b\x7f"), std::string::npos) << m;
+    }
+  }
 }
 
 }  // namespace
