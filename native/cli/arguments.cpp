@@ -48,7 +48,8 @@ double Arguments::number(const std::string& name) const {
   const std::string& text = value(name);
   char* end = nullptr;
   const double v = text.empty() ? 0 : std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) throw UsageError("--" + name + " expects a number, not " + shown(text));
+  if (text.empty() || end != text.c_str() + text.size())
+    throw UsageError("--" + name + " expects a number, not " + shown(text));
   if (!std::isfinite(v)) throw UsageError("--" + name + " must be a finite number, not " + shown(text));
   return v;
 }
@@ -82,7 +83,8 @@ std::vector<int> parse_index_list(const std::string& text, const std::string& op
   while (std::getline(in, item, ',')) {
     if (item.empty()) continue;
     long v = 0;
-    if (!to_integer(item, v)) throw UsageError("--" + option + " expects vertex indices like 3,17,42, not " + shown(item));
+    if (!to_integer(item, v))
+      throw UsageError("--" + option + " expects vertex indices like 3,17,42, not " + shown(item));
     if (v < 0 || v > 2147483647L)
       throw UsageError("--" + option + ": vertex index " + shown(item) + " is not in 0 to 2147483647");
     out.push_back(static_cast<int>(v));

@@ -62,8 +62,8 @@ int run_morph(const std::vector<std::string>& words) {
   if (args.has("max-error")) {
     const double e = options.metamesh.max_error_percent = number(args, "max-error");
     if (!(e == 0 || (e >= 0.01 && e <= 100)))
-      throw UsageError("--max-error must be 0 (off) or a percentage from 0.01 to 100, not '" + args.value("max-error") +
-                       "'");
+      throw UsageError("--max-error must be 0 (off) or a percentage from 0.01 to 100, not '" +
+                       args.value("max-error") + "'");
   }
 
   options.keep_stages = args.has("stages");

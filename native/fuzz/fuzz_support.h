@@ -69,7 +69,7 @@ void checked(std::size_t size, Call call) {
   const auto budget = static_cast<long long>(kBytesPerInputByte * size + kFixedAllowance);
   if (peak > budget)
     finding("memory beyond the bound", std::to_string(peak) + " bytes live for " + std::to_string(size) +
-                                            " input bytes (bound " + std::to_string(budget) + ")");
+                                           " input bytes (bound " + std::to_string(budget) + ")");
 }
 
 }  // namespace meshmorph::fuzz

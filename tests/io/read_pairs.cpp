@@ -31,7 +31,8 @@ std::string message_of(const std::string& text) {
 TEST(ReadPairs, ReadsIndicesAndNames) {
   TempDir dir;
   const std::string path = dir.file("pairs.json");
-  write_text(path, R"({"pairs": [{"source": 12, "target": 340, "name": "nose"}, {"source": 2147483647, "target": 0}]})");
+  write_text(path,
+             R"({"pairs": [{"source": 12, "target": 340, "name": "nose"}, {"source": 2147483647, "target": 0}]})");
   const std::vector<FeaturePair> pairs = read_pairs(path);
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].source, 12);
@@ -56,7 +57,8 @@ TEST(ReadPairs, IndicesDoNotWrap) {
 
 TEST(ReadPairs, NameThatIsNotAStringIsAnError) {
   for (const char* name : {"7", "null", "[\"a\"]", "{}", "true"}) {
-    const std::string m = message_of<InvalidPairsError>(std::string(R"({"pairs": [{"source": 1, "target": 2, "name": )") + name + "}]}");
+    const std::string m =
+        message_of<InvalidPairsError>(std::string(R"({"pairs": [{"source": 1, "target": 2, "name": )") + name + "}]}");
     EXPECT_NE(m.find(R"(pair 0: "name" must be a string)"), std::string::npos) << m;
   }
 }

@@ -26,7 +26,8 @@ ReadMeshResult triangulate(const detail::PolygonSoup& soup) {
   ReadMeshResult result;
   auto& mesh = result.mesh;
   mesh.V.resize(static_cast<Eigen::Index>(soup.points.size()), 3);
-  for (std::size_t i = 0; i < soup.points.size(); ++i) mesh.V.row(static_cast<Eigen::Index>(i)) = soup.points[i].transpose();
+  for (std::size_t i = 0; i < soup.points.size(); ++i)
+    mesh.V.row(static_cast<Eigen::Index>(i)) = soup.points[i].transpose();
 
   std::vector<int> corners;
   std::size_t polygons_dropped = 0;
@@ -46,7 +47,8 @@ ReadMeshResult triangulate(const detail::PolygonSoup& soup) {
   mesh.F = Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
 
   if (result.polygons_triangulated > 0) {
-    result.notes.push_back(detail::concat(result.polygons_triangulated, result.polygons_triangulated == 1 ? " polygon" : " polygons",
+    result.notes.push_back(detail::concat(result.polygons_triangulated,
+                                          result.polygons_triangulated == 1 ? " polygon" : " polygons",
                                           " with more than three corners were split into triangles"));
   }
   if (polygons_dropped > 0) {
@@ -80,7 +82,8 @@ ReadMeshResult read_mesh_from_buffer(const std::string& bytes, const std::string
     const detail::PolygonSoup soup = read_soup(bytes, format);
     // Only OFF can say "no vertices" on purpose (an explicit 0 0 header); anything else read as empty
     // was not a mesh of that format.
-    MESHMORPH_REQUIRE(format == "off" || !soup.points.empty(), IoError, "holds no vertices (is it a ", format, " file?)");
+    MESHMORPH_REQUIRE(format == "off" || !soup.points.empty(), IoError, "holds no vertices (is it a ", format,
+                      " file?)");
     return triangulate(soup);
   } catch (const IoError& e) {
     throw IoError(std::string("the file ") + e.what());

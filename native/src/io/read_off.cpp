@@ -58,15 +58,16 @@ PolygonSoup read_off(const std::string& bytes) {
                         "does not start with an OFF header");
       MESHMORPH_REQUIRE(keyword.find('n') == std::string::npos && keyword.find('4') == std::string::npos, IoError,
                         "is an ", quoted(keyword), " file (only 3D OFF is read)");
-      MESHMORPH_REQUIRE(tokens.size() < 2 || tokens[1] != "BINARY", IoError, "is a binary OFF file (only text OFF is read)");
+      MESHMORPH_REQUIRE(tokens.size() < 2 || tokens[1] != "BINARY", IoError,
+                        "is a binary OFF file (only text OFF is read)");
       part = Part::kCounts;
       tokens.erase(tokens.begin());
       if (tokens.empty()) continue;
     }
     if (part == Part::kCounts) {
-      MESHMORPH_REQUIRE(tokens.size() >= 2 && parse_count(tokens[0], declared_vertices) &&
-                            parse_count(tokens[1], declared_faces),
-                        IoError, "has no vertex and face counts after the OFF keyword");
+      MESHMORPH_REQUIRE(
+          tokens.size() >= 2 && parse_count(tokens[0], declared_vertices) && parse_count(tokens[1], declared_faces),
+          IoError, "has no vertex and face counts after the OFF keyword");
       // Each vertex takes a line of at least 6 bytes and each face one of at least 2: a count beyond
       // that is refused before anything is reserved for it.
       MESHMORPH_REQUIRE(static_cast<unsigned long>(declared_vertices) <= bytes.size() / 6 &&
@@ -88,8 +89,8 @@ PolygonSoup read_off(const std::string& bytes) {
     }
     if (faces_seen == declared_faces) break;  // anything after the declared faces is ignored
     long corners = 0;
-    MESHMORPH_REQUIRE(parse_count(tokens[0], corners) && tokens.size() >= static_cast<std::size_t>(corners) + 1, IoError,
-                      "is truncated or malformed: face ", faces_seen, " is cut short");
+    MESHMORPH_REQUIRE(parse_count(tokens[0], corners) && tokens.size() >= static_cast<std::size_t>(corners) + 1,
+                      IoError, "is truncated or malformed: face ", faces_seen, " is cut short");
     for (long k = 1; k <= corners; ++k) {  // face colours follow the indices
       long index = 0;
       MESHMORPH_REQUIRE(parse_long(tokens[static_cast<std::size_t>(k)], index) && index >= INT_MIN && index <= INT_MAX,

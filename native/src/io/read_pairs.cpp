@@ -43,12 +43,14 @@ int vertex_index(const nlohmann::json& p, const char* side, std::size_t k, const
   if (v.is_number_unsigned()) {
     const auto u = v.get<std::uint64_t>();
     if (u > static_cast<std::uint64_t>(INT_MAX))
-      fail(std::string("\"") + side + "\" index " + std::to_string(u) + " is above the largest vertex index, 2147483647");
+      fail(std::string("\"") + side + "\" index " + std::to_string(u) +
+           " is above the largest vertex index, 2147483647");
     return static_cast<int>(u);
   }
   const auto i = v.get<std::int64_t>();
   if (i < 0) fail(std::string("\"") + side + "\" index " + std::to_string(i) + " is negative");
-  if (i > INT_MAX) fail(std::string("\"") + side + "\" index " + std::to_string(i) + " is above the largest vertex index, 2147483647");
+  if (i > INT_MAX)
+    fail(std::string("\"") + side + "\" index " + std::to_string(i) + " is above the largest vertex index, 2147483647");
   return static_cast<int>(i);
 }
 

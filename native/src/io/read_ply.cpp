@@ -19,11 +19,11 @@ bool type_named(std::string_view name, Type& type) {
   static const struct {
     const char* name;
     Type type;
-  } kNames[] = {{"char", Type::kInt8},     {"int8", Type::kInt8},     {"uchar", Type::kUint8},   {"uint8", Type::kUint8},
-                {"short", Type::kInt16},   {"int16", Type::kInt16},   {"ushort", Type::kUint16}, {"uint16", Type::kUint16},
-                {"int", Type::kInt32},     {"int32", Type::kInt32},   {"uint", Type::kUint32},   {"uint32", Type::kUint32},
-                {"float", Type::kFloat32}, {"float32", Type::kFloat32}, {"double", Type::kFloat64},
-                {"float64", Type::kFloat64}};
+  } kNames[] = {
+      {"char", Type::kInt8},     {"int8", Type::kInt8},       {"uchar", Type::kUint8},    {"uint8", Type::kUint8},
+      {"short", Type::kInt16},   {"int16", Type::kInt16},     {"ushort", Type::kUint16},  {"uint16", Type::kUint16},
+      {"int", Type::kInt32},     {"int32", Type::kInt32},     {"uint", Type::kUint32},    {"uint32", Type::kUint32},
+      {"float", Type::kFloat32}, {"float32", Type::kFloat32}, {"double", Type::kFloat64}, {"float64", Type::kFloat64}};
   for (const auto& n : kNames)
     if (name == n.name) {
       type = n.type;
@@ -35,13 +35,17 @@ bool type_named(std::string_view name, Type& type) {
 std::size_t size_of(Type t) {
   switch (t) {
     case Type::kInt8:
-    case Type::kUint8: return 1;
+    case Type::kUint8:
+      return 1;
     case Type::kInt16:
-    case Type::kUint16: return 2;
+    case Type::kUint16:
+      return 2;
     case Type::kInt32:
     case Type::kUint32:
-    case Type::kFloat32: return 4;
-    case Type::kFloat64: return 8;
+    case Type::kFloat32:
+      return 4;
+    case Type::kFloat64:
+      return 8;
   }
   return 1;
 }
@@ -84,8 +88,9 @@ Header read_header(std::string_view bytes) {
     if (end == std::string_view::npos) end = bytes.size();
     const std::string_view line = bytes.substr(pos, end - pos);  // a '\r' of CRLF is whitespace to words_of
     // A header always ends with a line break after end_header: a last line without one was cut.
-    MESHMORPH_REQUIRE(end < bytes.size(), IoError, first ? "does not start with a PLY header ('ply' line)"
-                                                         : "has a PLY header without an end_header line (is it truncated?)");
+    MESHMORPH_REQUIRE(end < bytes.size(), IoError,
+                      first ? "does not start with a PLY header ('ply' line)"
+                            : "has a PLY header without an end_header line (is it truncated?)");
     pos = end + 1;
     const std::vector<std::string_view> w = words_of(line);
     if (first) {
@@ -176,12 +181,24 @@ class Body {
     pos_ += n;
     value.integer = is_integer(type);
     switch (type) {
-      case Type::kInt8: value.i = static_cast<std::int8_t>(bits); break;
-      case Type::kUint8: value.i = static_cast<std::uint8_t>(bits); break;
-      case Type::kInt16: value.i = static_cast<std::int16_t>(bits); break;
-      case Type::kUint16: value.i = static_cast<std::uint16_t>(bits); break;
-      case Type::kInt32: value.i = static_cast<std::int32_t>(bits); break;
-      case Type::kUint32: value.i = static_cast<std::uint32_t>(bits); break;
+      case Type::kInt8:
+        value.i = static_cast<std::int8_t>(bits);
+        break;
+      case Type::kUint8:
+        value.i = static_cast<std::uint8_t>(bits);
+        break;
+      case Type::kInt16:
+        value.i = static_cast<std::int16_t>(bits);
+        break;
+      case Type::kUint16:
+        value.i = static_cast<std::uint16_t>(bits);
+        break;
+      case Type::kInt32:
+        value.i = static_cast<std::int32_t>(bits);
+        break;
+      case Type::kUint32:
+        value.i = static_cast<std::uint32_t>(bits);
+        break;
       case Type::kFloat32: {
         const auto b32 = static_cast<std::uint32_t>(bits);
         float f;
@@ -189,7 +206,9 @@ class Body {
         value.d = f;
         break;
       }
-      case Type::kFloat64: std::memcpy(&value.d, &bits, sizeof value.d); break;
+      case Type::kFloat64:
+        std::memcpy(&value.d, &bits, sizeof value.d);
+        break;
     }
     return kRead;
   }
@@ -223,7 +242,8 @@ std::uint64_t smallest_record(const Element& element, bool ascii) {
 // Throws for a value that could not be read: the file ends, or (ASCII) the word is not a number.
 void require_read(Body::Read read, const char* what, std::uint64_t record, const Element& element) {
   if (read == Body::kEnd)
-    throw IoError(concat("is truncated: ", what, record, " of ", element.count, " ", quoted(element.name), " records is cut short"));
+    throw IoError(concat("is truncated: ", what, record, " of ", element.count, " ", quoted(element.name),
+                         " records is cut short"));
   if (read == Body::kNotANumber)
     throw IoError(concat("is malformed: ", what, record, " has a value that is not a number of its property's type"));
 }
@@ -235,7 +255,8 @@ void read_element(const Element& element, Body& body, PolygonSoup& soup) {
   int indices = -1;
   for (std::size_t k = 0; k < element.properties.size(); ++k) {
     const Property& p = element.properties[k];
-    if (is_vertex && !p.list && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z') xyz[p.name[0] - 'x'] = static_cast<int>(k);
+    if (is_vertex && !p.list && p.name.size() == 1 && p.name[0] >= 'x' && p.name[0] <= 'z')
+      xyz[p.name[0] - 'x'] = static_cast<int>(k);
     if (is_face && p.list && (p.name == "vertex_indices" || p.name == "vertex_index")) {
       MESHMORPH_REQUIRE(is_integer(p.type), IoError, "has a PLY face list ", quoted(p.name), " of non-integer type");
       indices = static_cast<int>(k);
@@ -248,8 +269,9 @@ void read_element(const Element& element, Body& body, PolygonSoup& soup) {
   const std::uint64_t smallest = smallest_record(element, body.ascii());
   if (smallest == 0) return;  // no properties: nothing is stored for it
   // Checked before anything is allocated or looped over: a huge count in a small file is refused at once.
-  MESHMORPH_REQUIRE(element.count <= body.remaining() / smallest, IoError, "is truncated or malformed: its header declares ",
-                    element.count, " ", quoted(element.name), " records, but only ", body.remaining(), body.ascii() ? " characters" : " bytes",
+  MESHMORPH_REQUIRE(element.count <= body.remaining() / smallest, IoError,
+                    "is truncated or malformed: its header declares ", element.count, " ", quoted(element.name),
+                    " records, but only ", body.remaining(), body.ascii() ? " characters" : " bytes",
                     " follow the header");
   if (is_vertex) soup.points.reserve(soup.points.size() + static_cast<std::size_t>(element.count));
 
@@ -269,8 +291,8 @@ void read_element(const Element& element, Body& body, PolygonSoup& soup) {
       MESHMORPH_REQUIRE(value.i >= 0, IoError, "is malformed: ", what, r, " has a list of ", value.i, " entries");
       const auto n = static_cast<std::uint64_t>(value.i);
       const std::uint64_t item = body.ascii() ? 1 : size_of(p.type);
-      MESHMORPH_REQUIRE(n <= body.remaining() / item, IoError, "is truncated or malformed: ", what, r, " has a list of ",
-                        n, " entries, more than the rest of the file holds");
+      MESHMORPH_REQUIRE(n <= body.remaining() / item, IoError, "is truncated or malformed: ", what, r,
+                        " has a list of ", n, " entries, more than the rest of the file holds");
       if (static_cast<int>(k) != indices) {
         if (!body.skip(p.type, n)) require_read(Body::kEnd, what, r, element);
         continue;
@@ -293,7 +315,8 @@ PolygonSoup read_ply(std::string_view bytes) {
   const Header header = read_header(bytes);
   int vertex_elements = 0;
   for (const Element& e : header.elements) vertex_elements += e.name == "vertex";
-  MESHMORPH_REQUIRE(vertex_elements == 1, IoError, "has ", vertex_elements, " PLY vertex elements (meshmorph reads one)");
+  MESHMORPH_REQUIRE(vertex_elements == 1, IoError, "has ", vertex_elements,
+                    " PLY vertex elements (meshmorph reads one)");
   Body body(bytes, header);
   PolygonSoup soup;
   for (const Element& element : header.elements) read_element(element, body, soup);

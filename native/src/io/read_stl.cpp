@@ -53,7 +53,8 @@ bool looks_binary(std::string_view bytes) {
 }
 
 // A wrong word that is the file's last was cut there: that is a truncation, not a malformed file.
-[[noreturn]] void wrong_word(const Tokens& tokens, std::string_view word, std::size_t facet, const std::string& expected) {
+[[noreturn]] void wrong_word(const Tokens& tokens, std::string_view word, std::size_t facet,
+                             const std::string& expected) {
   if (word.empty() || tokens.remaining() == 0)
     throw IoError(concat("is truncated: the file ends inside facet ", facet));
   throw IoError(concat("is malformed: facet ", facet, " has ", quoted(word), " where ", expected, " belongs"));
@@ -71,7 +72,8 @@ PolygonSoup read_stl_ascii(std::string_view bytes) {
   PolygonSoup soup;
   VertexMerger merger(soup);
   Tokens tokens(bytes);
-  MESHMORPH_REQUIRE(same_word(tokens.next(), "solid"), IoError, "does not start with 'solid' (is it an ASCII STL file?)");
+  MESHMORPH_REQUIRE(same_word(tokens.next(), "solid"), IoError,
+                    "does not start with 'solid' (is it an ASCII STL file?)");
   tokens.skip_line();  // the solid's name
   std::size_t facet = 0;
   for (;;) {
@@ -137,7 +139,8 @@ PolygonSoup read_stl_binary(std::string_view bytes) {
 }
 
 PolygonSoup read_stl(std::string_view bytes) {
-  if (bytes.size() >= kHeaderBytes && kHeaderBytes + kTriangleBytes * std::uint64_t{triangle_count(bytes)} == bytes.size())
+  if (bytes.size() >= kHeaderBytes &&
+      kHeaderBytes + kTriangleBytes * std::uint64_t{triangle_count(bytes)} == bytes.size())
     return read_stl_binary(bytes);
   Tokens first(bytes);
   if (same_word(first.next(), "solid")) {
