@@ -443,6 +443,22 @@ TEST(ReadMesh, AsciiPlyWithFacesFirstCrlfAndVertexIndexReads) {
   EXPECT_EQ(read.polygons_triangulated, 1u);
 }
 
+TEST(ReadMesh, StlCornersAtOnePositionAreOneVertexInOrderOfFirstAppearance) {
+  // Two facets sharing the edge (1 0 0)-(0 1 0), the second writing -0 for 0; then a third
+  // facet, all corners at one position (degenerate, kept for validation to report).
+  const std::string text =
+      "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 1 -0\nvertex 1 -0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+      "facet normal 0 0 0\nouter loop\nvertex 5 5 5\nvertex 5 5 5\nvertex 5 5 5\nendloop\nendfacet\nendsolid s\n";
+  const ReadMeshResult read = read_mesh_from_buffer(text, "stl");
+  MatrixX3d V(5, 3);
+  V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 5, 5, 5;
+  MatrixX3i F(3, 3);
+  F << 0, 1, 2, 2, 1, 3, 4, 4, 4;
+  EXPECT_EQ(read.mesh.V, V);
+  EXPECT_EQ(read.mesh.F, F);
+}
+
 TEST(ReadMesh, BinaryStlWithAWrongCountSaysSo) {
   // Once "holds no vertices (is it a stl file?)".
   std::string bytes(84 + 50, '\0');

@@ -1,9 +1,11 @@
 #include "io/read_stl.h"
 
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <cstdint>
 #include <cstring>
-#include <unordered_map>
+#include <vector>
 
 #include "io/tokens.h"
 #include "meshmorph/error.h"
@@ -14,6 +16,9 @@ namespace {
 constexpr std::size_t kHeaderBytes = 84;  // 80 bytes of text and the triangle count
 constexpr std::size_t kTriangleBytes = 50;
 
+// Corners at one position (bit for bit, -0 as 0) become one vertex, numbered in order of first
+// appearance. By sorting, not hashing: the file chooses the bits, and a hash it can make collide
+// would turn the merge quadratic; a sort stays O(n log n) whatever the file.
 class VertexMerger {
  public:
   explicit VertexMerger(PolygonSoup& soup) : soup_(soup) {}
@@ -24,20 +29,38 @@ class VertexMerger {
       const double c = p[k] == 0 ? 0.0 : p[k];  // -0 and 0 are one position
       std::memcpy(&key[k], &c, sizeof c);       // bits, so that nan is a key like any other
     }
-    const auto [it, added] = index_.try_emplace(key, static_cast<int>(soup_.points.size()));
-    if (added) soup_.points.push_back(p);
-    soup_.corners.push_back(it->second);
+    keys_.push_back(key);
+    soup_.corners.push_back(0);  // numbered by finish()
+  }
+
+  void finish() {
+    const std::size_t n = keys_.size();
+    MESHMORPH_REQUIRE(n <= static_cast<std::size_t>(INT_MAX), IoError, "holds ", n,
+                      " triangle corners, more than meshmorph's limit of ", INT_MAX);
+    std::vector<std::uint32_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = static_cast<std::uint32_t>(i);
+    std::sort(order.begin(), order.end(),
+              [&](std::uint32_t a, std::uint32_t b) { return keys_[a] != keys_[b] ? keys_[a] < keys_[b] : a < b; });
+    std::vector<std::uint32_t> first(n);  // each corner's first corner at the same position
+    for (std::size_t k = 0; k < n; ++k)
+      first[order[k]] = k > 0 && keys_[order[k]] == keys_[order[k - 1]] ? first[order[k - 1]] : order[k];
+    const std::size_t base = soup_.corners.size() - n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (first[i] == i) {
+        Eigen::Vector3d p;
+        for (int k = 0; k < 3; ++k) std::memcpy(&p[k], &keys_[i][k], sizeof p[k]);
+        soup_.corners[base + i] = static_cast<int>(soup_.points.size());
+        soup_.points.push_back(p);
+      } else {
+        soup_.corners[base + i] = soup_.corners[base + first[i]];
+      }
+    }
   }
 
  private:
   using Key = std::array<std::uint64_t, 3>;
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      return std::hash<std::uint64_t>()(k[0] * 0x9e3779b97f4a7c15ULL ^ (k[1] + 0x632be59bd9b4e019ULL) * 31 ^ k[2]);
-    }
-  };
   PolygonSoup& soup_;
-  std::unordered_map<Key, int, Hash> index_;
+  std::vector<Key> keys_;
 };
 
 std::uint32_t triangle_count(std::string_view bytes) {
@@ -107,6 +130,7 @@ PolygonSoup read_stl_ascii(std::string_view bytes) {
     soup.end_polygon();
     ++facet;
   }
+  merger.finish();
   return soup;
 }
 
@@ -135,6 +159,7 @@ PolygonSoup read_stl_binary(std::string_view bytes) {
     }
     soup.end_polygon();
   }
+  merger.finish();
   return soup;
 }
 
