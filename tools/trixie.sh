@@ -21,7 +21,7 @@ module_only=false
 packages=(
   blender python3-dev python3-numpy
   g++ cmake make ccache
-  libeigen3-dev libopenmesh-dev nlohmann-json3-dev pybind11-dev
+  libeigen3-dev libopenmesh-dev nlohmann-json3-dev pybind11-dev libcgal-dev libgmp-dev libmpfr-dev
 )
 
 log() { echo "trixie: $*"; }

@@ -66,8 +66,11 @@ TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {
   for (const std::size_t n : {1, 2, 3, 4, 6, 8}) {
     SCOPED_TRACE(n);
     const std::vector<FeaturePair> pairs(all.begin(), all.begin() + static_cast<long>(n));
-    const MorphResult there = common_morph(box, ball, pairs), back = common_morph(ball, box, pairs);
+    std::vector<FeaturePair> swapped;
+    for (const FeaturePair& p : pairs) swapped.push_back({p.target, p.source, p.name});
+    const MorphResult there = common_morph(box, ball, pairs), back = common_morph(ball, box, swapped);
     expect_certified(there);
+    expect_certified(back);
     EXPECT_LT(there.source.rows(), 10000);
     EXPECT_LT(back.source.rows(), 10000);
     for (std::size_t k = 0; k < n; ++k) {  // the landmark vertex of T is on both features

@@ -36,13 +36,18 @@ std::vector<std::vector<int>> faces_around(const CommonMesh& T) {
   return around;
 }
 
-// Puts a landmark exactly on its goal where it is already close and its faces stay positive there.
-bool try_snap(CommonMesh& T, Landmark& l, const std::vector<int>& ring) {
+// Whether a landmark is within a quarter of its shortest ring edge of its goal.
+bool close_to_goal(const CommonMesh& T, const Landmark& l, const std::vector<int>& ring) {
   double shortest = std::numeric_limits<double>::infinity();
   for (const int f : ring)
     for (const int v : T.faces[f])
       if (v != l.vertex) shortest = std::min(shortest, (T.b[v] - T.b[l.vertex]).norm());
-  if ((T.b[l.vertex] - l.goal).norm() > 0.25 * shortest) return false;
+  return (T.b[l.vertex] - l.goal).norm() <= 0.25 * shortest;
+}
+
+// Puts a landmark exactly on its goal where it is already close and its faces stay positive there.
+bool try_snap(CommonMesh& T, Landmark& l, const std::vector<int>& ring) {
+  if (!close_to_goal(T, l, ring)) return false;
   const Vec3 before = T.b[l.vertex];
   T.b[l.vertex] = l.goal;
   for (const int f : ring) {
@@ -126,8 +131,11 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
   auto around = faces_around(T);
   while (increments++ < kMaxIncrements) {
     check_cancel(keep_going);
-    for (Landmark& l : landmarks)
-      if (!l.fixed) try_snap(T, l, around[l.vertex]);
+    // Landmarks are held only once all of them are close: one held early can stand in the way of
+    // another (its goal beyond the held one's edge), which no later step could undo.
+    if (std::all_of(landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.fixed || close_to_goal(T, l, around[l.vertex]); }))
+      for (Landmark& l : landmarks)
+        if (!l.fixed) try_snap(T, l, around[l.vertex]);
     if (std::all_of(landmarks.begin(), landmarks.end(), [](const Landmark& l) { return l.fixed; })) break;
     const double gap = largest_gap(T, landmarks);
     // This increment's goals: every free landmark the same fraction of its remaining way.
@@ -161,6 +169,20 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
     }
     const double next_gap = largest_gap(T, landmarks);
     if (next_gap < gap - 0.25 * std::min(increment, gap)) continue;  // fair progress
+    {
+      // The last stretch, where the smooth motion and the barrier disagree: the free landmarks alone
+      // pulled to their partners (over less than their rings' size, a point pull bends nothing far).
+      const BarrierNewton alone(T, T.b, held);
+      std::vector<Pull> last;
+      for (const Landmark& l : landmarks)
+        if (!l.fixed) last.push_back({l.vertex, l.goal, 1e3});
+      for (int s = 0; s < kStepsPerIncrement; ++s) {
+        const NewtonStep step = alone.step(T, last);
+        ++report.iterations;
+        if (step.step == 0) break;
+      }
+      if (largest_gap(T, landmarks) < 0.75 * next_gap) continue;
+    }
     increment *= 0.5;
     ++report.weight_raises;
     if (increment > 1e-3 * kLargestIncrement) continue;

@@ -130,10 +130,11 @@ PointLocator& PointLocator::operator=(PointLocator&&) noexcept = default;
 SurfacePoint PointLocator::locate(const Vec3& q) const {
   double best = -std::numeric_limits<double>::infinity();
   SurfacePoint found;
+  bool either_side = false;
   auto consider = [&](int f) {
     const Vec3 a = S_.row(F_(f, 0)), b = S_.row(F_(f, 1)), c = S_.row(F_(f, 2));
     // On the sphere the face must lie on q's side of the centre (the ray, not the line).
-    if (domain_ == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return;
+    if (domain_ == WarpDomain::kSphere && !either_side && (a + b + c).dot(q) <= 0) return;
     const Vec3 w = barycentric(a, b, c, q, domain_);
     if (w.minCoeff() > best) {
       best = w.minCoeff();
@@ -148,6 +149,11 @@ SurfacePoint PointLocator::locate(const Vec3& q) const {
   if (best < 0) grid_->faces.visit_near(q, 1, until_inside);  // rounding on a cell's edge
   // Last resort, for points outside the disk or the map's reach: every face (rare by construction).
   for (Eigen::Index f = 0; f < F_.rows() && best < -1e-9; ++f) consider(static_cast<int>(f));
+  // A map of a few faces each larger than a hemisphere's reach, or a point that is not finite: never
+  // leave the point without a face.
+  either_side = true;
+  for (Eigen::Index f = 0; f < F_.rows() && found.face < 0; ++f) consider(static_cast<int>(f));
+  if (found.face < 0) found = {0, Vec3::Constant(1.0 / 3)};
   found.bary = found.bary.cwiseMax(0.0);
   found.bary /= found.bary.sum();
   return found;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <future>
 
+#include "detail/linear_subdivision.h"
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
 #include "meshmorph/morph/check_pairs.h"
@@ -67,6 +68,24 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                 {"target", {{"vertices", Vt.rows()}, {"faces", Ft.rows()}}}};
   check_pairs(pairs, Fs, Vs.rows(), Ft, Vt.rows(), domain == WarpDomain::kDisk);
   r["seconds"]["validate"] = since(t);
+
+  // The common method lifts through the maps by central projection, which needs every map face within
+  // a hemisphere: a mesh of a few large faces (a cube, a tetrahedron) is first subdivided in 3D, which
+  // keeps its surface and its vertex indices exactly.
+  constexpr Eigen::Index kFewestForCommon = 500;
+  if (options.method == MorphMethod::kCommon && (Vs.rows() < kFewestForCommon || Vt.rows() < kFewestForCommon)) {
+    const auto finer = [&](const VerticesRef& V, const FacesRef& F, int& levels) {
+      TriangleMesh m{V, F};
+      for (levels = 0; m.V.rows() < kFewestForCommon; ++levels) m = detail::subdivide_linear(m.V, m.F);
+      return m;
+    };
+    int source_levels = 0, target_levels = 0;
+    const TriangleMesh s = finer(Vs, Fs, source_levels), tt = finer(Vt, Ft, target_levels);
+    MorphResult finer_result = morph(s.V, s.F, tt.V, tt.F, pairs, options);
+    finer_result.report["subdivided"] = {{"source_levels", source_levels}, {"target_levels", target_levels}};
+    finer_result.report["input"] = r["input"];
+    return finer_result;
+  }
 
   report_progress(0.1, "parameterize");
   t = Clock::now();
