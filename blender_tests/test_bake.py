@@ -439,6 +439,37 @@ def test_disk_inputs_bake_and_preview_without_simplified_stages():
     assert np.allclose(disk[:, 2], 0.0) and np.linalg.norm(disk[:, :2], axis=1).max() < 1 + 1e-6
 
 
+def test_common_method_bakes_blender_primitives():
+    # The default cube into a UV sphere, the first four corners paired with the sphere's vertices
+    # nearest their directions.
+    bpy.ops.mesh.primitive_cube_add()
+    cube = bpy.context.active_object
+    bpy.ops.mesh.primitive_uv_sphere_add(location=(4, 0, 0))
+    sphere = bpy.context.active_object
+    directions = np.array([v.co for v in sphere.data.vertices])
+    pairs = []
+    for k in range(4):
+        corner = np.array(cube.data.vertices[k].co)
+        pairs.append((k, int(np.argmax(directions @ (corner / np.linalg.norm(corner)))), f"corner {k}"))
+    set_up(cube, sphere, pairs, space="OBJECT")
+    settings = bpy.context.scene.meshmorph
+    settings.method, settings.tolerance = "COMMON", 0.25
+    inputs = fingerprint(cube), fingerprint(sphere)
+    try:
+        obj, job, result = bake.bake(bpy.context)
+    finally:
+        settings.method = "THESIS"
+    report = result["report"]
+    assert job.method == "common" and report["method"] == "common"
+    assert report["correspondence"]["fold_free"] == {"source_domain": True, "target_domain": True}
+    assert len(obj.data.vertices) == report["metamesh"]["vertices"] < 10000
+    keys = obj.data.shape_keys.key_blocks
+    for k, target_vertex, _ in pairs:  # each corner's vertex of the result becomes its sphere vertex
+        at = int(np.argmin(np.linalg.norm(coordinates(keys["Basis"]) - np.array(cube.data.vertices[k].co), axis=1)))
+        assert np.linalg.norm(coordinates(keys["Target"])[at] - np.array(sphere.data.vertices[target_vertex].co)) < 1e-5
+    assert (fingerprint(cube), fingerprint(sphere)) == inputs
+
+
 def test_registers_the_bake_panel_only_under_the_main_panel():
     assert hasattr(bpy.ops.meshmorph, "bake") and hasattr(bpy.ops.meshmorph, "stage_previews")
     assert hasattr(bpy.types, "MESHMORPH_PT_bake") == hasattr(bpy.types, "MESHMORPH_PT_main")

@@ -49,6 +49,8 @@ class BakeJob:
     frame_start: int
     frame_end: int
     messages: list = field(default_factory=list)  # (level, text) for self.report
+    method: str = "thesis"  # api.morph's method
+    tolerance_percent: float = 0.25
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
@@ -127,7 +129,7 @@ def prepare(context, check_frames=True):
     else:
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
-                   settings.frame_start, settings.frame_end, messages)
+                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance)
 
 
 def _named(message, job):
@@ -143,7 +145,7 @@ def run(job, progress=None):
     api = _load_api()
     try:
         return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         progress=progress)
+                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
@@ -353,6 +355,9 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         column.prop(settings, "frame_end", text="End")
         layout.prop(settings, "space")
         layout.prop(settings, "use_modifiers")
+        layout.prop(settings, "method")
+        if settings.method == "COMMON":
+            layout.prop(settings, "tolerance")
         row = layout.row(align=True)
         row.scale_y = 1.4
         row.enabled = not is_running()

@@ -8,7 +8,8 @@ Pairs live on the source object, so they travel with it through save, reload, ap
 """
 
 import bpy
-from bpy.props import BoolProperty, CollectionProperty, EnumProperty, IntProperty, PointerProperty, StringProperty
+from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty, IntProperty, PointerProperty,
+                       StringProperty)
 
 
 def _is_mesh(_self, obj):
@@ -49,6 +50,16 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
     use_modifiers: BoolProperty(
         name="Apply Modifiers", default=True,
         description="Morph the evaluated meshes when their modifiers keep the vertex indices the pairs refer to")
+    method: EnumProperty(
+        name="Method",
+        items=(("THESIS", "Thesis", "The thesis's RBF warp and pseudo-metamesh: small metamesh, but it refuses some "
+                                    "pair sets and its first frame is not exactly the source"),
+               ("COMMON", "Common Triangulation", "One triangulation fold-free on both maps and within the "
+                                                  "tolerance of both shapes; more vertices, slower")),
+        default="THESIS")
+    tolerance: FloatProperty(
+        name="Tolerance", default=0.25, min=0.01, max=5.0, precision=2, subtype="PERCENTAGE",
+        description="Common Triangulation: the largest distance of the result from each input, in % of its size")
     show_markers: BoolProperty(name="Show Markers", default=True,
                                description="Draw numbered pair markers and their links in the viewport")
 
