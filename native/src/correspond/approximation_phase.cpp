@@ -29,33 +29,38 @@ MatrixX3i rows_of(const std::vector<Face>& faces) {
   return M;
 }
 
-// The bound of every face of T (see the header); +infinity where a walk gave up.
-std::vector<double> face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& target,
-                                const std::vector<SurfacePoint>& on_target, const std::vector<Vec3>& y) {
+// The bound of the faces marked dirty (see the header), written into `error`; +infinity where a walk
+// gave up. `in_T` holds the face of T of every input vertex from the round before (-1: none yet); only
+// those in dirty faces are located again, from there.
+void face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                 const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<double>& error) {
   const std::size_t m = T.faces.size();
-  std::vector<double> error(m, 0.0);
-  // The target's vertices inside T's faces.
+  error.resize(m, 0.0);
+  for (std::size_t f = 0; f < m; ++f)
+    if (dirty[f]) error[f] = 0.0;
+  // The input's vertices inside T's faces.
   const PointLocator locator(rows_of(E), rows_of(T.faces), T.sphere ? WarpDomain::kSphere : WarpDomain::kDisk);
-  const Eigen::Index nt = target.S().rows();
-  std::vector<SurfacePoint> in_T(static_cast<std::size_t>(nt));
-  detail::parallel_blocks(static_cast<std::size_t>(nt), [&](std::size_t begin, std::size_t end) {
-    int hint = 0;
+  const std::size_t ni = static_cast<std::size_t>(input.S().rows());
+  in_T.resize(ni, -1);
+  std::vector<SurfacePoint> at(ni);
+  detail::parallel_blocks(ni, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j < end; ++j) {
-      in_T[j] = locator.locate(target.S().row(static_cast<Eigen::Index>(j)).transpose(), hint);
-      hint = in_T[j].face;
+      if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) continue;
+      at[j] = locator.locate(input.S().row(static_cast<Eigen::Index>(j)).transpose(), in_T[j]);
     }
   });
-  for (Eigen::Index j = 0; j < nt; ++j) {
-    const SurfacePoint& p = in_T[static_cast<std::size_t>(j)];
-    const Face& f = T.faces[p.face];
-    const Vec3 value = p.bary[0] * y[f[0]] + p.bary[1] * y[f[1]] + p.bary[2] * y[f[2]];
-    error[p.face] = std::max(error[p.face], (value - target.V().row(j).transpose()).norm());
+  for (std::size_t j = 0; j < ni; ++j) {
+    if (at[j].face < 0) continue;  // not moved
+    in_T[j] = at[j].face;
+    const Face& f = T.faces[at[j].face];
+    const Vec3 value = at[j].bary[0] * lifted.x[f[0]] + at[j].bary[1] * lifted.x[f[1]] + at[j].bary[2] * lifted.x[f[2]];
+    error[at[j].face] = std::max(error[at[j].face], (value - input.V().row(static_cast<Eigen::Index>(j)).transpose()).norm());
   }
-  // The target's edges crossing T's edges, each edge of T once.
+  // The input's edges crossing the edges of dirty faces, each edge once.
   std::vector<long long> keys;
-  keys.reserve(3 * m);
-  for (const Face& f : T.faces)
-    for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(f[k], f[(k + 1) % 3]));
+  for (std::size_t f = 0; f < m; ++f)
+    if (dirty[f])
+      for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(T.faces[f][k], T.faces[f][(k + 1) % 3]));
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<double> edge_error(keys.size(), 0.0);
@@ -63,23 +68,24 @@ std::vector<double> face_errors(const CommonMesh& T, const std::vector<Vec3>& E,
     std::vector<InputMap::Crossing> crossings;
     for (std::size_t e = begin; e < end; ++e) {
       const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
-      if (!target.crossings(E[u], on_target[u].face, E[v], crossings)) {
+      if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
         edge_error[e] = std::numeric_limits<double>::infinity();
         continue;
       }
       for (const auto& c : crossings)
-        edge_error[e] = std::max(edge_error[e], (c.position - (y[u] + c.mu * (y[v] - y[u]))).norm());
+        edge_error[e] = std::max(edge_error[e], (c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm());
     }
   });
-  // An edge's error belongs to both faces beside it.
+  // An edge's error belongs to both faces beside it (the other one, if clean, measured it before).
   const auto error_of = [&](int u, int v) {
     const auto it = std::lower_bound(keys.begin(), keys.end(), detail::edge_key(u, v));
     return edge_error[static_cast<std::size_t>(it - keys.begin())];
   };
   for (std::size_t f = 0; f < m; ++f)
-    for (int k = 0; k < 3; ++k) error[f] = std::max(error[f], error_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
-  return error;
+    if (dirty[f])
+      for (int k = 0; k < 3; ++k) error[f] = std::max(error[f], error_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
 }
+
 // Whether the lifted face faces against the target face under its centre in the domain.
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& target,
                    const std::vector<SurfacePoint>& on_target, const std::vector<Vec3>& y, std::size_t f) {
@@ -111,22 +117,34 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   const auto start = Clock::now();
   ApproximationReport report;
   constexpr int kMaxRounds = 80;
+  std::vector<double> es, et;
+  std::vector<char> against_s, against_t;
+  std::vector<int> source_in_T, target_in_T;
+  std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
   for (;;) {
     if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
     lift(T, T.a, source, on_source);
     lift(T, T.b, target, on_target);
-    const std::vector<double> es = face_errors(T, T.a, source, on_source.on, on_source.x);
-    const std::vector<double> et = face_errors(T, T.b, target, on_target.on, on_target.x);
+    std::vector<char> dirty(T.faces.size(), 1);
+    for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
+    face_errors(T, T.a, source, on_source, dirty, source_in_T, es);
+    face_errors(T, T.b, target, on_target, dirty, target_in_T, et);
+    against_s.resize(T.faces.size(), 0);
+    against_t.resize(T.faces.size(), 0);
+    detail::parallel_for(T.faces.size(), [&](std::size_t f) {
+      if (!dirty[f]) return;
+      against_s[f] = faces_against(T, T.a, source, on_source.on, on_source.x, f);
+      against_t[f] = faces_against(T, T.b, target, on_target.on, on_target.x, f);
+    });
+    before = T.faces;
     std::vector<int> over;
     report.source_max_error = report.max_error_percent = 0;
     report.source_faces_facing_against = report.faces_facing_against = 0;
     for (std::size_t f = 0; f < T.faces.size(); ++f) {
       report.source_max_error = std::max(report.source_max_error, es[f]);
       report.max_error_percent = std::max(report.max_error_percent, et[f]);
-      const bool against_s = faces_against(T, T.a, source, on_source.on, on_source.x, f);
-      const bool against_t = faces_against(T, T.b, target, on_target.on, on_target.x, f);
-      report.source_faces_facing_against += against_s;
-      report.faces_facing_against += against_t;
+      report.source_faces_facing_against += against_s[f];
+      report.faces_facing_against += against_t[f];
       // Facing is reported, not refined on: where an input's own faces turn sharply (cow has 8 facing
       // against their neighbours), splitting would not end.
       if (es[f] > source_tolerance || et[f] > target_tolerance) over.push_back(static_cast<int>(f));
