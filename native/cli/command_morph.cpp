@@ -1,9 +1,10 @@
 // meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--method common|thesis] [--tolerance PERCENT]
-//                 [--frames N] [--radius R] [--steps K] [--max-error PERCENT] [--stages DIR] [--json]
+//                 [--frames N] [--interpolation linear|arap] [--radius R] [--steps K] [--max-error PERCENT] [--stages DIR] [--json]
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "arguments.h"
 #include "commands.h"
@@ -11,6 +12,7 @@
 #include "meshmorph/io/read_mesh.h"
 #include "meshmorph/io/write_file.h"
 #include "meshmorph/io/write_mesh.h"
+#include "meshmorph/interpolate/shape_interpolation.h"
 #include "meshmorph/morph/morph.h"
 
 namespace meshmorph::cli {
@@ -42,13 +44,16 @@ void write_stages(const std::filesystem::path& folder, const std::vector<MorphSt
 }  // namespace
 
 int run_morph(const std::vector<std::string>& words) {
-  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages", "method", "tolerance"});
+  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages", "method", "tolerance", "interpolation"});
   if (args.positional.size() != 2) throw UsageError("morph takes a source and a target mesh file");
   const std::string& source_path = args.positional[0];
   const std::string& target_path = args.positional[1];
   const std::filesystem::path out = args.value("out");
   const long frames = args.has("frames") ? args.integer("frames", 0, 1000) : 0;
   if (frames == 1) throw UsageError("--frames must be 0 (none) or 2 to 1000 (the first is t = 0, the last t = 1)");
+  const std::string interpolation = args.has("interpolation") ? args.value("interpolation") : "linear";
+  if (interpolation != "linear" && interpolation != "arap")
+    throw UsageError("--interpolation must be linear or arap, not '" + interpolation + "'");
   MorphOptions options;
   if (args.has("steps")) options.align.steps = static_cast<int>(args.integer("steps", 1, 1000));
   if (args.has("radius")) {
@@ -99,11 +104,16 @@ int run_morph(const std::vector<std::string>& words) {
 
   write_mesh((out / "metamesh_source.obj").string(), result.source, result.F);
   write_mesh((out / "metamesh_target.obj").string(), result.target, result.F);
+  // In-betweens: the linear blend, or as-rigid-as-possible (one factorization, one solve a frame).
+  std::unique_ptr<ArapInterpolator> arap;
+  if (frames > 0 && interpolation == "arap") arap = std::make_unique<ArapInterpolator>(result.F, result.source, result.target);
   for (long k = 0; k < frames; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "frame_%04ld.obj", k);
-    write_mesh((out / name).string(), result.at(static_cast<double>(k) / static_cast<double>(frames - 1)), result.F);
+    const double t = static_cast<double>(k) / static_cast<double>(frames - 1);
+    write_mesh((out / name).string(), arap ? arap->at(t) : result.at(t), result.F);
   }
+  result.report["interpolation"] = interpolation;
   if (args.has("stages")) write_stages(args.value("stages"), result.stages);
   result.report["source_file"] = source_path;
   result.report["target_file"] = target_path;

@@ -158,3 +158,15 @@ def test_cli_morph_writes_the_stages(tmp_path, data_dir):
     bad = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
                           "--out", out, "--max-error", "-1"], capture_output=True, text=True)
     assert bad.returncode == 2 and "--max-error" in bad.stderr
+
+
+def test_cli_writes_arap_frames(tmp_path, data_dir):
+    out = tmp_path / "arap"
+    subprocess.run([CLI, "morph", str(data_dir / "cow.off"), str(data_dir / "triceratops.off"), "--pairs", str(PAIRS),
+                    "--out", str(out), "--frames", "3", "--interpolation", "arap"], check=True, capture_output=True)
+    source, target = api.read_mesh(out / "metamesh_source.obj"), api.read_mesh(out / "metamesh_target.obj")
+    frames = [api.read_mesh(out / f"frame_{k:04d}.obj").vertices for k in range(3)]
+    assert np.allclose(frames[0], source.vertices, atol=1e-9) and np.allclose(frames[2], target.vertices, atol=1e-9)
+    linear = 0.5 * (source.vertices + target.vertices)
+    assert np.abs(frames[1] - linear).max() > 1e-3  # not the blend
+    assert json.loads((out / "report.json").read_text())["interpolation"] == "arap"
