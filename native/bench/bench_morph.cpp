@@ -46,6 +46,9 @@
 #include "meshmorph/error.h"
 #include "meshmorph/io/read_mesh.h"
 #include "meshmorph/io/write_mesh.h"
+#include "meshmorph/measure/fidelity.h"
+#include "meshmorph/measure/fidelity_json.h"
+#include "meshmorph/measure/self_intersections.h"
 #include "meshmorph/morph/morph.h"
 #include "meshmorph/normalize/normalize.h"
 #include "meshmorph/parameterize/parameterize.h"
@@ -133,6 +136,7 @@ const Case kLargeCase = {"man -> armadillo, 150k each",
                          "",
                          30.0};
 constexpr double kLargeMemoryLimitMiB = 2048.0;
+constexpr unsigned kLargeCommonWallSeconds = 120;
 
 TriangleMesh load(const Options& options, const std::string& name) {
   return meshmorph::read_mesh(options.data_dir + "/" + name + ".off").mesh;
@@ -361,8 +365,9 @@ ChildResult run_in_child(const std::function<json()>& work) {
   out.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
   if (WIFSIGNALED(status)) {
     const int signal = WTERMSIG(status);
-    out.value = {{"error", signal == SIGXCPU ? "over the CPU time cap of " + std::to_string(kChildCpuSeconds) + " s"
-                                             : "the child was killed by signal " + std::to_string(signal)}};
+    out.value = {{"error", signal == SIGXCPU   ? "over the CPU time cap of " + std::to_string(kChildCpuSeconds) + " s"
+                           : signal == SIGALRM ? std::string("over the wall-time limit of the morph (skipped)")
+                                               : "the child was killed by signal " + std::to_string(signal)}};
   } else if (text.empty()) {
     out.value = {{"error", "the child exited with status " + std::to_string(WEXITSTATUS(status)) + " and no result"}};
   } else {
@@ -414,24 +419,61 @@ std::string validity(const meshmorph::MeshReport& r, meshmorph::Topology kind) {
   return "ok";
 }
 
+// Self-intersecting face pairs, or -1 when the mesh is not one count_self_intersections accepts (an
+// edge with three faces, or two faces walking it the same way); the message is then in `why`.
+json self_intersections(const MatrixX3d& V, const meshmorph::MatrixX3i& F) {
+  try {
+    return {{"pairs", meshmorph::count_self_intersections(V, F)}};
+  } catch (const std::exception& e) {
+    return {{"pairs", -1}, {"why", e.what()}};
+  }
+}
+
+// What one morph is asked to do besides the timed call.
+struct MorphRun {
+  meshmorph::MorphMethod method = meshmorph::MorphMethod::kThesis;
+  bool measure = false;        // dense fidelity and self-intersections of the metamesh at both ends
+  bool measure_inputs = false; // and the inputs' own self-intersections
+  unsigned wall_limit = 0;     // seconds; 0: none. Over it, SIGALRM ends the child (the fidelity is not under it)
+};
+
 // In a child: the morph (timed around the call), then checks of its result that are not timed.
-json morph_once(const Options& options, const Case& c, const Inputs& in) {
+json morph_once(const Options& options, const Case& c, const Inputs& in, const MorphRun& run) {
   const std::pair<TriangleMesh, TriangleMesh> meshes = input_meshes(options, c, in);
   const TriangleMesh& source = meshes.first;
   const TriangleMesh& target = meshes.second;
   meshmorph::MorphResult result;
+  meshmorph::MorphOptions morph_options;
+  morph_options.method = run.method;
   const double cpu_before = cpu_seconds();
-  const double wall = seconds([&] { result = meshmorph::morph(source.V, source.F, target.V, target.F, in.pairs); });
+  if (run.wall_limit > 0) alarm(run.wall_limit);
+  const double wall = seconds(
+      [&] { result = meshmorph::morph(source.V, source.F, target.V, target.F, in.pairs, morph_options); });
+  alarm(0);
   const double cpu = cpu_seconds() - cpu_before;
+  const double morph_peak_mib = own_peak_mib();  // before the measuring below, which is not the morph's
   const meshmorph::MeshReport at0 = meshmorph::validate_mesh(result.source, result.F);
   const meshmorph::MeshReport at1 = meshmorph::validate_mesh(result.target, result.F);
-  return {{"seconds", wall},
-          {"cpu_seconds", cpu},
-          {"report", result.report},
-          {"source_vertices", source.V.rows()},
-          {"target_vertices", target.V.rows()},
-          {"valid_t0", validity(at0, c.kind)},
-          {"valid_t1", validity(at1, c.kind)}};
+  json out = {{"seconds", wall},
+              {"cpu_seconds", cpu},
+              {"report", result.report},
+              {"source_vertices", source.V.rows()},
+              {"target_vertices", target.V.rows()},
+              {"valid_t0", validity(at0, c.kind)},
+              {"valid_t1", validity(at1, c.kind)},
+              {"peak_mib", morph_peak_mib}};
+  if (run.measure) {
+    // Metamesh at t = 0 against the source, at t = 1 against the target; 50,000 samples, seed 1.
+    out["fidelity"] = {
+        {"t0", meshmorph::to_json(meshmorph::measure_fidelity(result.source, result.F, source.V, source.F))},
+        {"t1", meshmorph::to_json(meshmorph::measure_fidelity(result.target, result.F, target.V, target.F))}};
+    out["self_intersections"] = {{"t0", self_intersections(result.source, result.F)},
+                                 {"t1", self_intersections(result.target, result.F)}};
+    if (run.measure_inputs)
+      out["input_self_intersections"] = {{"source", self_intersections(source.V, source.F)},
+                                         {"target", self_intersections(target.V, target.F)}};
+  }
+  return out;
 }
 
 // The floor of a morph of these two meshes: for each, Eigen::SimplicialLDLT (analyze, factorize) and
@@ -480,6 +522,7 @@ struct CaseFigures {
   double seconds = 0, cpu = 0, floor = 0;  // medians
   double peak_mib = 0, floor_peak_mib = 0;  // largest over the repetitions
   std::map<std::string, double> stage;  // median seconds per stage and parameterization step
+  json fidelity, self_intersections, input_self_intersections;  // of the last run (MorphRun::measure)
 };
 
 double at(const json& j, std::initializer_list<const char*> path, double otherwise = -1) {
@@ -504,29 +547,38 @@ std::map<std::string, double> stage_seconds(const json& report) {
   return out;
 }
 
-// `repeat` morphs and floors, each in its own child, alternating which goes first.
-CaseFigures measure_case(const Options& options, const Case& c, const Inputs& in) {
+// `repeat` morphs and (with_floor) floors, each in its own child, alternating which goes first; the last
+// morph also measures its metamesh densely (untimed).
+CaseFigures measure_case(const Options& options, const Case& c, const Inputs& in, MorphRun run, bool with_floor) {
   CaseFigures out;
   std::vector<double> morph_times, cpu_times, floor_times;
   std::map<std::string, std::vector<double>> stages;
   for (int r = 0; r < options.repeat; ++r) {
     for (int k = 0; k < 2; ++k) {
       const bool morph_now = (k + r) % 2 == 0;
+      if (!morph_now && !with_floor) continue;
       if (morph_now) {
-        const ChildResult child = run_in_child([&] { return morph_once(options, c, in); });
+        run.measure = r == options.repeat - 1;
+        const ChildResult child = run_in_child([&] { return morph_once(options, c, in, run); });
         if (child.value.contains("error")) {
           out.error = child.value["error"].get<std::string>();
           return out;
         }
         morph_times.push_back(child.value["seconds"].get<double>());
         cpu_times.push_back(child.value["cpu_seconds"].get<double>());
-        out.peak_mib = std::max(out.peak_mib, child.peak_mib);
+        out.peak_mib = std::max(out.peak_mib, child.value["peak_mib"].get<double>());
         out.report = child.value["report"];
         out.source_vertices = child.value["source_vertices"].get<std::size_t>();
         out.target_vertices = child.value["target_vertices"].get<std::size_t>();
         out.valid_t0 = child.value["valid_t0"].get<std::string>();
         out.valid_t1 = child.value["valid_t1"].get<std::string>();
         for (const auto& [name, value] : stage_seconds(out.report)) stages[name].push_back(value);
+        if (run.measure) {
+          out.fidelity = child.value["fidelity"];
+          out.self_intersections = child.value["self_intersections"];
+          if (child.value.contains("input_self_intersections"))
+            out.input_self_intersections = child.value["input_self_intersections"];
+        }
       } else {
         const ChildResult child = run_in_child([&] { return floor_once(options, c, in); });
         if (child.value.contains("error")) {
@@ -540,7 +592,7 @@ CaseFigures measure_case(const Options& options, const Case& c, const Inputs& in
   }
   out.seconds = median(morph_times);
   out.cpu = median(cpu_times);
-  out.floor = median(floor_times);
+  out.floor = floor_times.empty() ? -1 : median(floor_times);
   for (const auto& [name, values] : stages) out.stage[name] = median(values);
   return out;
 }
@@ -553,6 +605,10 @@ bool figures_ok(const CaseFigures& f) {
   return f.error.empty() && f.valid_t0 == "ok" && f.valid_t1 == "ok" &&
          at(f.report, {"approximation", "target_hausdorff_percent"}, 1e300) < kTargetHausdorffPercent;
 }
+
+// The common method may refuse (e.g. pairs whose order differs on the two maps): that is a result of
+// the comparison, not a failure of the bench. What it returns must be a valid mesh in both shapes.
+bool common_ok(const CaseFigures& f) { return !f.error.empty() || (f.valid_t0 == "ok" && f.valid_t1 == "ok"); }
 
 // ---------------------------------------------------------------------------------------------------
 // Output
@@ -660,6 +716,88 @@ bool print_speed(const Case& c, const CaseFigures& f, double memory_limit_mib) {
   return time_ok && memory_ok;
 }
 
+// ---------------------------------------------------------------------------------------------------
+// The two methods compared, the thesis as the baseline
+
+struct Compared {
+  std::string label;
+  CaseFigures thesis, common;
+  std::string common_note;  // why the common method did not run, if it did not
+};
+
+void print_comparison_header(const Options& options) {
+  std::printf("\n== Methods compared: MorphMethod::kThesis (baseline) and kCommon, default options (median of %d) ==\n",
+              options.repeat);
+  std::printf("same inputs and pairs as above; N_mm = metamesh vertices, /N = N_mm / (N_s + N_t); s = median wall\n");
+  std::printf("  seconds of morph(); NxT, sxT = the common method's N_mm and s / the thesis's; per end (t=0: metamesh source\n");
+  std::printf("  shape vs the source mesh, t=1: target shape vs the target) measure_fidelity, 50,000 samples, seed 1:\n");
+  std::printf("  H, mean = sampled two-sided Hausdorff and mean distance, %% of the input's bbox diagonal; against =\n");
+  std::printf("  faces facing against the input (count, %% of faces); area = area ratio; SI = self-intersecting face\n");
+  std::printf("  pairs of the metamesh (input's own in brackets); fold-free = correspondence.fold_free of the report\n");
+  std::printf("  (source/target domain; common only).\n");
+  std::printf("%-29s %-6s %7s %6s %5s %8s %5s %4s %8s %8s %7s %7s %6s %14s %s\n", "pair", "method", "N_mm", "/N", "NxT", "s", "sxT",
+              "end", "H %", "mean %", "against", "%", "area", "SI (input)", "fold-free");
+}
+
+std::string si_text(const json& metamesh, const json& input) {
+  const auto count = [](const json& j) -> std::string {
+    if (!j.is_object() || !j.contains("pairs")) return "-";
+    const long long n = j["pairs"].get<long long>();
+    return n < 0 ? "n/a" : std::to_string(n);
+  };
+  return count(metamesh) + " (" + count(input) + ")";
+}
+
+std::string one_line(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
+void print_comparison_rows(const std::string& label, const char* method, const CaseFigures& f, const CaseFigures& base,
+                           const std::string& note) {
+  if (!note.empty() || !f.error.empty()) {
+    std::printf("%-29s %-6s %s\n", label.c_str(), method,
+                one_line(note.empty() ? "refused: " + f.error : note).c_str());
+    return;
+  }
+  const double n_mm = at(f.report, {"metamesh", "vertices"});
+  const double sum = static_cast<double>(f.source_vertices + f.target_vertices);
+  const bool baseline = std::string(method) == "thesis";
+  const bool ratios = !baseline && base.error.empty();
+  const std::string n_ratio = ratios ? optional_number(n_mm / at(base.report, {"metamesh", "vertices"}), "%.2f") : "1";
+  const std::string s_ratio = ratios ? optional_number(f.seconds / base.seconds, "%.2f") : "1";
+  std::string fold = "-";
+  if (f.report.contains("correspondence")) {
+    const json& ff = f.report["correspondence"]["fold_free"];
+    fold = std::string(ff["source_domain"].get<bool>() ? "yes" : "NO") + "/" + (ff["target_domain"].get<bool>() ? "yes" : "NO");
+  }
+  const json& inputs = baseline ? f.input_self_intersections : base.input_self_intersections;
+  for (const char* end : {"t0", "t1"}) {
+    const bool first = std::string(end) == "t0";
+    const json& d = f.fidelity[end];
+    const double faces = d["metamesh_faces"].get<double>();
+    const std::string si = si_text(f.self_intersections[end], inputs.is_object() ? inputs[first ? "source" : "target"] : json());
+    if (first)
+      std::printf("%-29s %-6s %7.0f %6.3f %5s %8.3f %5s", label.c_str(), method, n_mm, n_mm / sum, n_ratio.c_str(),
+                  f.seconds, s_ratio.c_str());
+    else
+      std::printf("%-29s %-6s %7s %6s %5s %8s %5s", "", "", "", "", "", "", "");
+    std::printf(" %4s %8.3f %8.4f %7.0f %7.3f %6.3f %14s %s\n", first ? "t=0" : "t=1", d["hausdorff_percent"].get<double>(),
+                d["mean_percent"].get<double>(), d["facing_against"].get<double>(),
+                100.0 * d["facing_against"].get<double>() / std::max(faces, 1.0), d["area_ratio"].get<double>(), si.c_str(),
+                first ? fold.c_str() : "");
+  }
+}
+
+void print_comparison(const Options& options, const std::vector<Compared>& rows) {
+  print_comparison_header(options);
+  for (const Compared& r : rows) {
+    print_comparison_rows(r.label, "thesis", r.thesis, r.thesis, "");
+    print_comparison_rows(r.label, "common", r.common, r.thesis, r.common_note);
+  }
+  std::fflush(stdout);
+}
+
 // The large case's meshes, made once in a child and written as OFF (full precision) to a scratch folder,
 // with their extremal pairs chosen on the refined meshes (the pairs of the unrefined ones do not carry
 // over: the maps of the refined meshes differ, and the warp folds them); the timed children read the
@@ -710,7 +848,7 @@ int main(int argc, char** argv) {
     meshmorph::bench::print_machine_and_build();
     std::printf("data:    %s\n", options.data_dir.c_str());
     std::printf("run:     median of %d repetition%s%s; every morph and floor in a child process of its own\n",
-                options.repeat, options.repeat == 1 ? "" : "s", options.quick ? " (quick: cow -> triceratops only)" : "");
+                options.repeat, options.repeat == 1 ? "" : "s", options.quick ? " (quick: cow -> triceratops only, both methods)" : "");
     std::printf("         (this process holds %.0f MiB at its first fork; each child's peak includes that)\n",
                 own_peak_mib());
     std::printf("load:    1-minute load average %.2f at the start (%ld cores)\n\n", load_average(),
@@ -718,7 +856,11 @@ int main(int argc, char** argv) {
     bool ok = true;
 
     print_table_header(options);
+    MorphRun thesis_run, common_run;
+    thesis_run.measure_inputs = true;
+    common_run.method = meshmorph::MorphMethod::kCommon;
     std::vector<std::pair<Case, CaseFigures>> measured;
+    std::vector<Compared> compared;
     std::vector<std::pair<std::string, std::vector<std::string>>> dropped;
     for (const Case& c : kTableCases) {
       if (options.quick && c.label != kTableCases.front().label) continue;
@@ -726,10 +868,13 @@ int main(int argc, char** argv) {
       if (!chosen.dropped.empty()) dropped.emplace_back(c.label, chosen.dropped);
       Inputs in;
       in.pairs = chosen.pairs;
-      const CaseFigures f = measure_case(options, c, in);
+      const CaseFigures f = measure_case(options, c, in, thesis_run, true);
       print_table_row(c, f, in.pairs.size());
       ok &= figures_ok(f);
       measured.emplace_back(c, f);
+      Compared row{c.label, f, measure_case(options, c, in, common_run, false), ""};
+      ok &= common_ok(row.common);
+      compared.push_back(std::move(row));
     }
     if (!dropped.empty()) {
       std::printf("extremal candidates dropped (the warp could not align them with the pairs kept before):\n");
@@ -757,15 +902,26 @@ int main(int argc, char** argv) {
         scratch = folder;
       }
       const Inputs in = prepare_large(options, kLargeCase, folder);
-      const CaseFigures f = measure_case(options, kLargeCase, in);
+      const CaseFigures f = measure_case(options, kLargeCase, in, thesis_run, true);
       print_table_row(kLargeCase, f, in.pairs.size());
       print_speed(kLargeCase, f, kLargeMemoryLimitMiB);
       ok &= figures_ok(f);
+      // The common method on the 150k pair only if its morph ends within kLargeCommonWallSeconds.
+      MorphRun large_common = common_run;
+      large_common.wall_limit = kLargeCommonWallSeconds;
+      Compared row{kLargeCase.label, f, measure_case(options, kLargeCase, in, large_common, false), ""};
+      if (row.common.error.find("wall-time limit") != std::string::npos)
+        row.common_note = "skipped: the morph took more than " + std::to_string(kLargeCommonWallSeconds) + " s";
+      else
+        ok &= common_ok(row.common);
+      compared.push_back(std::move(row));
     }
+    print_comparison(options, compared);
     if (scratch) std::filesystem::remove_all(*scratch);
     std::printf("\nload: 1-minute load average %.2f at the end\n", load_average());
-    std::printf("%s\n", ok ? "every morph valid, t = 1 reproduces the target: exit 0"
-                             : "a morph failed, is not a valid mesh, or misses the target at t = 1: exit 1");
+    std::printf("%s\n", ok ? "every thesis morph valid, t = 1 reproduces the target, every common metamesh valid: exit 0"
+                             : "a thesis morph failed, is not a valid mesh, or misses the target at t = 1, or a common"
+                               " metamesh is not valid: exit 1");
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     if (scratch) std::filesystem::remove_all(*scratch);
