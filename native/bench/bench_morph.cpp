@@ -7,11 +7,15 @@
 // - Speed: cow -> triceratops < 1 s, man -> armadillo < 5 s, and two ~150,000-vertex meshes < 30 s with
 //   peak memory < 2 GiB, each with the library's split of the time by stage and against a floor timed in
 //   the same run (one sparse Cholesky factorization and solve per input mesh).
+// - Methods compared: every case also with MorphMethod::kCommon, the thesis as the baseline: metamesh size
+//   and wall time with their ratios to the thesis, the dense fidelity (measure_fidelity, self-intersections
+//   against the input's) at t = 0 and t = 1, the common report's fold_free flags, or the refusal.
 // Every morph and every floor runs in a child process of its own (fork, then wait4), so that each peak
 // resident size is that one run's and not the largest so far.
-// Exit status 0 unless a morph fails, its metamesh is not a valid mesh of the inputs' kind, or it does
-// not reproduce the target at t = 1. PASS/FAIL against the limits is printed but does not change it:
-// timings on a shared machine are not a test.
+// Exit status 0 unless a thesis morph fails, its metamesh is not a valid mesh of the inputs' kind, or it
+// does not reproduce the target at t = 1, or a common morph returns an invalid metamesh (its refusal is a
+// result, not a failure). PASS/FAIL against the limits is printed but does not change it: timings on a
+// shared machine are not a test.
 
 #include <sys/resource.h>
 #include <sys/types.h>
@@ -734,9 +738,9 @@ void print_comparison_header(const Options& options) {
   std::printf("  H, mean = sampled two-sided Hausdorff and mean distance, %% of the input's bbox diagonal; against =\n");
   std::printf("  faces facing against the input (count, %% of faces); area = area ratio; SI = self-intersecting face\n");
   std::printf("  pairs of the metamesh (input's own in brackets); fold-free = correspondence.fold_free of the report\n");
-  std::printf("  (source/target domain; common only).\n");
-  std::printf("%-29s %-6s %7s %6s %5s %8s %5s %4s %8s %8s %7s %7s %6s %14s %s\n", "pair", "method", "N_mm", "/N", "NxT", "s", "sxT",
-              "end", "H %", "mean %", "against", "%", "area", "SI (input)", "fold-free");
+  std::printf("  (source/target domain; common only); valid = validate_mesh of that shape (as in the table above).\n");
+  std::printf("%-29s %-6s %7s %6s %5s %8s %5s %4s %8s %8s %7s %7s %6s %14s %-6s %s\n", "pair", "method", "N_mm", "/N", "NxT", "s", "sxT",
+              "end", "H %", "mean %", "against", "%", "area", "SI (input)", "valid", "fold-free");
 }
 
 std::string si_text(const json& metamesh, const json& input) {
@@ -782,10 +786,10 @@ void print_comparison_rows(const std::string& label, const char* method, const C
                   f.seconds, s_ratio.c_str());
     else
       std::printf("%-29s %-6s %7s %6s %5s %8s %5s", "", "", "", "", "", "", "");
-    std::printf(" %4s %8.3f %8.4f %7.0f %7.3f %6.3f %14s %s\n", first ? "t=0" : "t=1", d["hausdorff_percent"].get<double>(),
+    std::printf(" %4s %8.3f %8.4f %7.0f %7.3f %6.3f %14s %-6s %s\n", first ? "t=0" : "t=1", d["hausdorff_percent"].get<double>(),
                 d["mean_percent"].get<double>(), d["facing_against"].get<double>(),
                 100.0 * d["facing_against"].get<double>() / std::max(faces, 1.0), d["area_ratio"].get<double>(), si.c_str(),
-                first ? fold.c_str() : "");
+                (first ? f.valid_t0 : f.valid_t1).c_str(), first ? fold.c_str() : "");
   }
 }
 
