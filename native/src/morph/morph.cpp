@@ -123,6 +123,16 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
       result.stages.push_back({"common_source_domain", {T.source_domain, T.F}, {}});
       result.stages.push_back({"common_target_domain", {T.target_domain, T.F}, {}});
     }
+    // The embeddings are certified fold-free; the lifted shapes are checked too, so that a failure of
+    // the method (it still has one on some disk pairs: faces lifted to one rim point) is an error,
+    // not a broken mesh.
+    for (const MatrixX3d* shape : {&T.source, &T.target}) {
+      const MeshReport lifted = validate_mesh(*shape, T.F);
+      MESHMORPH_REQUIRE(lifted.topology == source_mesh.topology, InvalidMeshError, "the common method's metamesh is not a valid ",
+                        to_string(source_mesh.topology), "-like mesh at t = ", shape == &T.source ? 0 : 1, " (",
+                        lifted.reasons.empty() ? "" : lifted.reasons.front(),
+                        "); the thesis method (--method thesis) may morph these inputs");
+    }
     result.F = std::move(T.F);
     source_shape = std::move(T.source);
     target_shape = std::move(T.target);
