@@ -55,8 +55,7 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
         items=(("THESIS", "Thesis", "The thesis's RBF warp and pseudo-metamesh: small metamesh, but it refuses some "
                                     "pair sets and its first frame is not exactly the source"),
                ("COMMON", "Common Triangulation", "One triangulation fold-free on both maps and within the "
-                                                  "tolerance of both shapes; more vertices, slower; closed "
-                                                  "meshes only for now")),
+                                                  "tolerance of both shapes; more vertices, slower")),
         default="THESIS")
     tolerance: FloatProperty(
         name="Tolerance", default=0.25, min=0.01, max=5.0, precision=2, subtype="PERCENTAGE",

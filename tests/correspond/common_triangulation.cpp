@@ -1,8 +1,8 @@
 // Tests of meshmorph/correspond/common_triangulation.h through morph() with MorphMethod::kCommon: the
 // common triangulation is fold-free in both domains (certified by the exact predicates), its landmarks
 // are exact, two identical inputs give the identity, and both ends are within the tolerance of their
-// inputs when measured densely (all vertices and 50,000 random points each way). Disk-like inputs are
-// refused for now.
+// inputs when measured densely (all vertices and 50,000 random points each way), on closed and on
+// disk-like meshes.
 
 #include "meshmorph/correspond/common_triangulation.h"
 
@@ -15,6 +15,7 @@
 #include "meshmorph/io/read_mesh.h"
 #include "meshmorph/measure/fidelity.h"
 #include "meshmorph/morph/morph.h"
+#include "meshmorph/validate/validate_mesh.h"
 #include "support/mesh_factory.h"
 
 namespace meshmorph {
@@ -101,21 +102,19 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
   EXPECT_NEAR(at1.area_ratio, 1.0, 0.01);
 }
 
-TEST(CommonTriangulation, RefusesDiskLikeInputsUntilItsRimLiftIsFixed) {
-  const TriangleMesh small = test::disk_grid(8), large = test::disk_grid(14);
-  const std::vector<FeaturePair> pairs = {{0, 0, "corner"}, {4 * 10, 7 * 16, "centre"}};
-  MorphOptions options;
-  options.method = MorphMethod::kCommon;
-  EXPECT_THROW(
-      {
-        try {
-          morph(small.V, small.F, large.V, large.F, pairs, options);
-        } catch (const InvalidMeshError& e) {
-          EXPECT_NE(std::string(e.what()).find("does not morph disk-like meshes yet"), std::string::npos) << e.what();
-          throw;
-        }
-      },
-      InvalidMeshError);
+TEST(CommonTriangulation, DisksGiveAValidDiskWithinTheToleranceAtBothEnds) {
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh nefertiti = read_mesh(data + "/nefertiti.off").mesh, lion = read_mesh(data + "/lion-head.off").mesh;
+  // The morph bench's automatic pairs for this disk pair.
+  const std::vector<FeaturePair> pairs = {{200, 2222, "+y"}, {87, 8088, "-z"}};
+  const MorphResult r = common_morph(nefertiti, lion, pairs);
+  expect_certified(r);
+  for (const MatrixX3d* shape : {&r.source, &r.target}) {
+    const MeshReport report = validate_mesh(*shape, r.F);
+    EXPECT_EQ(report.topology, Topology::kDisk) << (report.reasons.empty() ? "" : report.reasons.front());
+  }
+  EXPECT_LE(measure_fidelity(r.source, r.F, nefertiti.V, nefertiti.F).hausdorff_percent, 0.26);
+  EXPECT_LE(measure_fidelity(r.target, r.F, lion.V, lion.F).hausdorff_percent, 0.26);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <atomic>
 #include <limits>
 
 #include "detail/edge_key.h"
@@ -32,8 +33,8 @@ MatrixX3i rows_of(const std::vector<Face>& faces) {
 // The bound of the faces marked dirty (see the header), written into `error`; +infinity where a walk
 // gave up. `in_T` holds the face of T of every input vertex from the round before (-1: none yet); only
 // those in dirty faces are located again, from there.
-void face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
-                 const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<double>& error) {
+std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<double>& error) {
   const std::size_t m = T.faces.size();
   error.resize(m, 0.0);
   for (std::size_t f = 0; f < m; ++f)
@@ -46,7 +47,7 @@ void face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap
   detail::parallel_blocks(ni, [&](std::size_t begin, std::size_t end) {
     for (std::size_t j = begin; j < end; ++j) {
       if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) continue;
-      at[j] = locator.locate(input.S().row(static_cast<Eigen::Index>(j)).transpose(), in_T[j]);
+      at[j] = locator.locate(input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose()), in_T[j]);
     }
   });
   for (std::size_t j = 0; j < ni; ++j) {
@@ -64,12 +65,22 @@ void face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<double> edge_error(keys.size(), 0.0);
+  std::atomic<std::size_t> sampled{0};
   detail::parallel_blocks(keys.size(), [&](std::size_t begin, std::size_t end) {
     std::vector<InputMap::Crossing> crossings;
     for (std::size_t e = begin; e < end; ++e) {
       const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
       if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
-        edge_error[e] = std::numeric_limits<double>::infinity();
+        // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
+        // edge at 15 points instead, and count it (the report's sampled_edges).
+        ++sampled;
+        for (int k = 1; k < 16; ++k) {
+          const double t = k / 16.0;
+          Vec3 q = (1 - t) * E[u] + t * E[v];
+          if (T.sphere) q.normalize();
+          const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
+          edge_error[e] = std::max(edge_error[e], (on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm());
+        }
         continue;
       }
       for (const auto& c : crossings)
@@ -84,6 +95,7 @@ void face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap
   for (std::size_t f = 0; f < m; ++f)
     if (dirty[f])
       for (int k = 0; k < 3; ++k) error[f] = std::max(error[f], error_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
+  return sampled;
 }
 
 // Whether the lifted face faces against the target face under its centre in the domain.
@@ -127,8 +139,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     lift(T, T.b, target, on_target);
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
-    face_errors(T, T.a, source, on_source, dirty, source_in_T, es);
-    face_errors(T, T.b, target, on_target, dirty, target_in_T, et);
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, es);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, et);
     against_s.resize(T.faces.size(), 0);
     against_t.resize(T.faces.size(), 0);
     detail::parallel_for(T.faces.size(), [&](std::size_t f) {

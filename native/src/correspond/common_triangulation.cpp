@@ -38,21 +38,27 @@ bool certified(const CommonMesh& T, const std::vector<Vec3>& embedding, const Ma
 
 // The coarse triangulation with the source's landmarks as vertices; its target embedding the source's
 // domain turned toward the target's landmarks (a rotation folds nothing).
-CommonMesh initial_triangulation(const VerticesRef& Ps, const VerticesRef& Pt, bool sphere,
+// Landmark positions are in T's domain: the maps' own points carried by from_map (the identity on the
+// sphere; on the disk from the map's rim polygon to the unit circle).
+CommonMesh initial_triangulation(const correspond::InputMap& source, const correspond::InputMap& target, bool sphere,
                                  const std::vector<FeaturePair>& pairs, std::vector<Landmark>& landmarks) {
+  const MatrixX3d& Ps = source.S();
+  const MatrixX3d& Pt = target.S();
   CommonMesh T = correspond::coarse_domain(sphere);
-  std::vector<Vec3> sources;
-  for (const FeaturePair& p : pairs) sources.push_back(Ps.row(p.source).transpose());
+  std::vector<Vec3> sources, goals;
+  for (const FeaturePair& p : pairs) {
+    sources.push_back(source.from_map(Ps.row(p.source).transpose()));
+    goals.push_back(target.from_map(Pt.row(p.target).transpose()));
+  }
   const std::vector<int> vertices = correspond::insert_points(T, sources);
   Eigen::MatrixX3d A(static_cast<Eigen::Index>(pairs.size()), 3), B(static_cast<Eigen::Index>(pairs.size()), 3);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
-    A.row(static_cast<Eigen::Index>(k)) = Ps.row(pairs[k].source);
-    B.row(static_cast<Eigen::Index>(k)) = Pt.row(pairs[k].target);
+    A.row(static_cast<Eigen::Index>(k)) = sources[k].transpose();
+    B.row(static_cast<Eigen::Index>(k)) = goals[k].transpose();
   }
   const Eigen::Matrix3d R = detail::best_rotation(A, B, sphere);
   for (int i = 0; i < T.vertices(); ++i) T.b[i] = sphere ? Vec3((R * T.a[i]).normalized()) : Vec3(R * T.a[i]);
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-    landmarks.push_back({vertices[k], Pt.row(pairs[k].target).transpose(), false});
+  for (std::size_t k = 0; k < pairs.size(); ++k) landmarks.push_back({vertices[k], goals[k], false});
   return T;
 }
 
@@ -76,6 +82,7 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"source_faces_facing_against", a.source_faces_facing_against},
             {"target_faces_facing_against", a.faces_facing_against},
             {"capped", a.capped},
+            {"sampled_edges", a.sampled_edges},
             {"seconds", a.seconds}}},
           {"vertex_cap", r.vertex_cap},
           {"fold_free", {{"source_domain", r.fold_free_source}, {"target_domain", r.fold_free_target}}},
@@ -95,12 +102,12 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
   std::vector<std::string> names;
   for (std::size_t k = 0; k < pairs.size(); ++k) names.push_back(pair_label(pairs, k));
 
+  const correspond::InputMap source(Vs, Ps, Fs, sphere), target(Vt, Pt, Ft, sphere);
   std::vector<Landmark> landmarks;
-  CommonMesh T = initial_triangulation(Ps, Pt, sphere, pairs, landmarks);
+  CommonMesh T = initial_triangulation(source, target, sphere, pairs, landmarks);
   report.landmarks = correspond::pull_landmarks(T, landmarks, names, options.keep_going);
   report.distortion = correspond::relax_distortion(T, landmarks, options.keep_going);
 
-  const correspond::InputMap source(Vs, Ps, Fs, sphere), target(Vt, Pt, Ft, sphere);
   correspond::Lifting on_source, on_target;
   const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;
   report.approximation = correspond::refine_onto_both(

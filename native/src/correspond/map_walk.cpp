@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include "detail/edge_key.h"
@@ -30,6 +31,19 @@ InputMap::InputMap(const VerticesRef& V, const VerticesRef& S, const FacesRef& F
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
     for (int k = 0; k < 3; ++k) edges.emplace_back(detail::edge_key(F_(f, k), F_(f, (k + 1) % 3)), static_cast<int>(3 * f + k));
   std::sort(edges.begin(), edges.end());
+  if (!sphere_) {
+    std::vector<char> on_rim(static_cast<std::size_t>(S_.rows()), 0);
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const bool twin = (i > 0 && edges[i - 1].first == edges[i].first) ||
+                        (i + 1 < edges.size() && edges[i + 1].first == edges[i].first);
+      if (twin) continue;
+      const int f = edges[i].second / 3, k = edges[i].second % 3;
+      on_rim[static_cast<std::size_t>(F_(f, k))] = on_rim[static_cast<std::size_t>(F_(f, (k + 1) % 3))] = 1;
+    }
+    for (Eigen::Index v = 0; v < S_.rows(); ++v)
+      if (on_rim[static_cast<std::size_t>(v)]) rim_.emplace_back(std::atan2(S_(v, 1), S_(v, 0)), static_cast<int>(v));
+    std::sort(rim_.begin(), rim_.end());
+  }
   across_.assign(edges.size(), -1);
   for (std::size_t i = 0; i + 1 < edges.size(); ++i)
     if (edges[i].first == edges[i + 1].first) {
@@ -37,6 +51,24 @@ InputMap::InputMap(const VerticesRef& V, const VerticesRef& S, const FacesRef& F
       across_[static_cast<std::size_t>(edges[i + 1].second)] = edges[i].second / 3;
     }
 }
+
+double InputMap::polygon_radius(const Vec3& q) const {
+  if (rim_.size() < 3 || q.head<2>().squaredNorm() == 0) return 1.0;
+  const double angle = std::atan2(q.y(), q.x());
+  // The rim edge whose angles span q's (wrapping around past the last).
+  auto next = std::upper_bound(rim_.begin(), rim_.end(), std::pair<double, int>(angle, -1));
+  if (next == rim_.end()) next = rim_.begin();
+  const auto before = next == rim_.begin() ? rim_.end() - 1 : next - 1;
+  const Vec3 a = S_.row(before->second), b = S_.row(next->second), u = Vec3(q.x(), q.y(), 0).normalized();
+  // The ray t u meets the chord a + s (b - a) at t = cross(a, b) / cross(u, b - a) (in xy).
+  const Vec3 d = b - a;
+  const double denominator = u.x() * d.y() - u.y() * d.x();
+  if (!(std::abs(denominator) > 0)) return 1.0;
+  return std::clamp((a.x() * b.y() - a.y() * b.x()) / denominator, 1e-6, 1.0);
+}
+
+Vec3 InputMap::to_map(const Vec3& q) const { return sphere_ ? q : Vec3(q * polygon_radius(q)); }
+Vec3 InputMap::from_map(const Vec3& p) const { return sphere_ ? p : Vec3(p / polygon_radius(p)); }
 
 Vec3 InputMap::lift(const SurfacePoint& p) const {
   return p.bary[0] * V_.row(F_(p.face, 0)).transpose() + p.bary[1] * V_.row(F_(p.face, 1)).transpose() +
@@ -48,8 +80,11 @@ Vec3 InputMap::normal(int f) const {
   return (b - a).cross(c - a).normalized();
 }
 
-bool InputMap::crossings(const Vec3& p, int from, const Vec3& q, std::vector<Crossing>& out) const {
+bool InputMap::crossings(const Vec3& p_domain, int from, const Vec3& q_domain, std::vector<Crossing>& out) const {
   out.clear();
+  // Walked in the map between the ends' images (on the disk the image of T's straight edge bends a
+  // little with the polygon's radius; the walk follows the chord between the images).
+  const Vec3 p = to_map(p_domain), q = to_map(q_domain);
   // The segment's line: on the sphere the plane through the centre, p and q; in the disk the line in xy.
   const Vec3 n = sphere_ ? p.cross(q) : Vec3(-(q.y() - p.y()), q.x() - p.x(), 0.0);
   const auto side = [&](const Vec3& x) { return sphere_ ? n.dot(x) : n.dot(x - p); };
@@ -58,7 +93,7 @@ bool InputMap::crossings(const Vec3& p, int from, const Vec3& q, std::vector<Cro
   // the face `from` may lie behind the segment. What lies between p and that point is at T's vertex.
   Vec3 start = p + 1e-7 * (q - p);
   if (sphere_) start.normalize();
-  int f = locate(start, from).face, entered = -1;  // entered: the local edge of f we came in through
+  int f = locator_.locate(start, from < 0 ? 0 : from).face, entered = -1;  // entered: the edge of f we came in by
   double travelled = 0;  // mu of the last crossing
   for (int step = 0; step < max_steps; ++step) {
     // Done where the face holds q (on its edges too: no orientation against it is positive).

@@ -19,7 +19,15 @@ class InputMap {
   InputMap(const VerticesRef& V, const VerticesRef& S, const FacesRef& F, bool sphere);
 
   // The point of the input's surface at domain point q, starting the search at face `hint`.
-  SurfacePoint locate(const Vec3& q, int hint = -1) const { return locator_.locate(q, hint < 0 ? 0 : hint); }
+  SurfacePoint locate(const Vec3& q, int hint = -1) const {
+    return locator_.locate(to_map(q), hint < 0 ? 0 : hint);
+  }
+  // The disk's domain for T is the unit disk, the input's map fills the polygon of its rim vertices
+  // inscribed in the circle. These two carry points between them by stretching each ray from the
+  // centre (a bijection, the identity on the sphere): to_map(q) = q rho(angle), rho the polygon's
+  // radius at that angle; from_map inverts it.
+  Vec3 to_map(const Vec3& q) const;
+  Vec3 from_map(const Vec3& p) const;
   Vec3 lift(const SurfacePoint& p) const;
   Vec3 normal(int face) const;  // unit normal of the input face on its surface
 
@@ -44,6 +52,8 @@ class InputMap {
   bool sphere_;
   PointLocator locator_;
   std::vector<int> across_;  // 3 * f + k: the face across edge (corner k, corner k + 1) of face f, or -1
+  std::vector<std::pair<double, int>> rim_;  // disk: (angle, vertex) of the rim vertices, by angle
+  double polygon_radius(const Vec3& direction) const;
 };
 
 }  // namespace meshmorph::correspond

@@ -69,10 +69,6 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   check_pairs(pairs, Fs, Vs.rows(), Ft, Vt.rows(), domain == WarpDomain::kDisk);
   r["seconds"]["validate"] = since(t);
 
-  // Not yet on disks: T's rim vertices lift onto the inputs' rim polygons many to one point (degenerate
-  // faces); refuse plainly rather than hand back a broken mesh.
-  MESHMORPH_REQUIRE(options.method != MorphMethod::kCommon || domain == WarpDomain::kSphere, InvalidMeshError,
-                    "the common method does not morph disk-like meshes yet; use the thesis method (--method thesis)");
   // The common method lifts through the maps by central projection, which needs every map face within
   // a hemisphere: a mesh of a few large faces (a cube, a tetrahedron) is first subdivided in 3D, which
   // keeps its surface and its vertex indices exactly.

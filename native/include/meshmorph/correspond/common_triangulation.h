@@ -31,6 +31,7 @@ struct ApproximationReport {
   std::size_t faces_facing_against = 0;  // lifted faces whose normal opposes the target's under their centre
   std::size_t source_faces_facing_against = 0;  // the same on the source
   bool capped = false;                   // the vertex cap stopped the refinement
+  std::size_t sampled_edges = 0;         // edges measured at 15 points where the walk through a map gave up
   double seconds = 0;
 };
 
