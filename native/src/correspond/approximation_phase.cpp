@@ -17,19 +17,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-MatrixX3d rows_of(const std::vector<Vec3>& points) {
-  MatrixX3d M(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  return M;
-}
-
-MatrixX3i rows_of(const std::vector<Face>& faces) {
-  MatrixX3i M(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    M.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
-  return M;
-}
-
 // The bound of the faces marked dirty (see the header), written into `error`; +infinity where a walk
 // gave up. `in_T` holds the face of T of every input vertex from the round before (-1: none yet); only
 // those in dirty faces are located again, from there.

@@ -10,19 +10,6 @@
 namespace meshmorph::correspond {
 namespace {
 
-MatrixX3d rows_of(const std::vector<Vec3>& points) {
-  MatrixX3d M(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  return M;
-}
-
-MatrixX3i rows_of(const std::vector<Face>& faces) {
-  MatrixX3i M(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    M.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
-  return M;
-}
-
 CommonMesh icosphere() {
   CommonMesh C;
   const double t = (1 + std::sqrt(5.0)) / 2;

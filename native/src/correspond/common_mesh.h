@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include "meshmorph/types.h"
+
 namespace meshmorph::correspond {
 
 using Vec3 = Eigen::Vector3d;
@@ -60,6 +62,10 @@ int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const V
 // both new faces stay positive in a and b: slivers left by inserting points get their shape back.
 // Returns the number of flips.
 int flip_slivers(CommonMesh& T, double below_degrees);
+
+// Positions and faces as the library's row-major arrays (for the point locator and the results).
+MatrixX3d rows_of(const std::vector<Vec3>& points);
+MatrixX3i rows_of(const std::vector<Face>& faces);
 
 // Whether every face is positive in the embedding (exact predicates; detail/orientation.h).
 bool all_positive(const CommonMesh& T, const std::vector<Vec3>& embedding);

@@ -19,15 +19,10 @@ namespace {
 using correspond::CommonMesh;
 using correspond::Landmark;
 using correspond::Vec3;
+using correspond::rows_of;
 using Clock = std::chrono::steady_clock;
 
 double diagonal(const VerticesRef& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
-
-MatrixX3d rows_of(const std::vector<Vec3>& points) {
-  MatrixX3d M(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  return M;
-}
 
 // Fold-free: every face positive by the exact test and, on the sphere, covering it once.
 bool certified(const CommonMesh& T, const std::vector<Vec3>& embedding, const MatrixX3i& F) {
