@@ -124,7 +124,6 @@ void make_delaunay(CommonMesh& C) {
 CommonMesh coarse_domain(bool sphere) {
   CommonMesh C = sphere ? icosphere() : disk_rings();
   C.b = C.a;
-  C.x0 = C.a;
   return C;
 }
 
@@ -154,7 +153,7 @@ std::vector<int> insert_points(CommonMesh& C, const std::vector<Vec3>& points) {
       const Vec3 before = C.a[nearest];
       C.a[nearest] = p;
       if (ring_positive(C, ring)) {
-        C.b[nearest] = C.x0[nearest] = p;
+        C.b[nearest] = p;
         taken[nearest] = 1;
         vertices.push_back(nearest);
         continue;
@@ -183,12 +182,12 @@ std::vector<int> insert_points(CommonMesh& C, const std::vector<Vec3>& points) {
           if (!C.rim[u] || !C.rim[v] || detail::positive(C.sphere, C.a[u], C.a[v], p)) continue;
           const auto sides = edges.of(u, v);
           if (sides[0] >= 0 && sides[1] >= 0) continue;
-          inserted = split_edge_at(C, edges, u, v, p, p, p);
+          inserted = split_edge_at(C, edges, u, v, p, p);
         }
       } else if (zero >= 0) {
-        inserted = split_edge_at(C, edges, face[zero], face[(zero + 1) % 3], p, p, p);
+        inserted = split_edge_at(C, edges, face[zero], face[(zero + 1) % 3], p, p);
       } else {
-        inserted = split_face_at(C, edges, static_cast<int>(f), p, p, p);
+        inserted = split_face_at(C, edges, static_cast<int>(f), p, p);
       }
     }
     if (inserted < 0) inserted = nearest;  // cannot happen for a point of the domain; keep going
@@ -198,7 +197,6 @@ std::vector<int> insert_points(CommonMesh& C, const std::vector<Vec3>& points) {
   }
   make_delaunay(C);
   C.b = C.a;
-  C.x0 = C.a;
   return vertices;
 }
 

@@ -3,7 +3,7 @@
 // (an icosphere, or rings of a disk) with the landmarks as vertices, not on the inputs' maps: those
 // crowd thousands of tiny triangles at every extremity, exactly where landmarks sit, and a landmark
 // that must travel a thousand times its ring's size stalls any barrier method with fixed
-// connectivity. C's embedding a is the source's domain, b the target's; x0 is unused (a copy of a).
+// connectivity. C's embedding a is the source's domain, b the target's.
 
 #include <vector>
 

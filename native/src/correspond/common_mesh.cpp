@@ -37,21 +37,19 @@ int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
   const std::array<int, 2> sides = edges.of(u, v);
   const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
   return split_edge_at(T, edges, u, v, domain_midpoint(T.sphere, rim_edge, T.a[u], T.a[v]),
-                       domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]), 0.5 * (T.x0[u] + T.x0[v]));
+                       domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]));
 }
 
-int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b, const Vec3& x0) {
+int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b) {
   const int m = T.vertices();
   T.a.push_back(a);
   T.b.push_back(b);
-  T.x0.push_back(x0);
   T.rim.push_back(0);
   const Face face = T.faces[f];
   const int g = static_cast<int>(T.faces.size()), h = g + 1;
   T.faces[f] = {face[0], face[1], m};
   T.faces.push_back({face[1], face[2], m});
   T.faces.push_back({face[2], face[0], m});
-  if (!T.home.empty()) T.home.insert(T.home.end(), {T.home[f], T.home[f]});
   edges.set(face[1], face[2], f, g);
   edges.set(face[2], face[0], f, h);
   edges.set(face[0], m, -1, f);
@@ -63,14 +61,12 @@ int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const V
   return m;
 }
 
-int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_pos, const Vec3& b_pos,
-                  const Vec3& x0_pos) {
+int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_pos, const Vec3& b_pos) {
   const std::array<int, 2> sides = edges.of(u, v);
   const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
   const int m = T.vertices();
   T.a.push_back(a_pos);
   T.b.push_back(b_pos);
-  T.x0.push_back(x0_pos);
   T.rim.push_back(rim_edge);
   for (const int f : sides) {
     if (f < 0) continue;
@@ -81,7 +77,6 @@ int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_p
     const int g = static_cast<int>(T.faces.size());
     face = {p, m, w};
     T.faces.push_back({m, q, w});
-    if (!T.home.empty()) T.home.push_back(T.home[f]);
     edges.set(p, q, f, -1);
     edges.set(p, m, -1, f);
     edges.set(m, w, -1, f);
@@ -90,57 +85,6 @@ int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_p
     edges.set(q, w, f, g);
   }
   return m;
-}
-
-namespace {
-
-double smallest_angle(const Vec3& p, const Vec3& q, const Vec3& r) {
-  const auto angle = [](const Vec3& o, const Vec3& x, const Vec3& y) {
-    return std::acos(std::clamp((x - o).normalized().dot((y - o).normalized()), -1.0, 1.0));
-  };
-  return std::min({angle(p, q, r), angle(q, r, p), angle(r, p, q)});
-}
-
-}  // namespace
-
-int flip_slivers(CommonMesh& T, double below_degrees) {
-  const double below = below_degrees * M_PI / 180;
-  int flips = 0;
-  EdgeFaces edges(T.faces);
-  for (std::size_t f = 0; f < T.faces.size(); ++f) {
-    const Face face = T.faces[f];
-    if (smallest_angle(T.a[face[0]], T.a[face[1]], T.a[face[2]]) >= below) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int u = face[k], v = face[(k + 1) % 3], w = face[(k + 2) % 3];
-      const auto sides = edges.of(u, v);
-      const int g = sides[0] == static_cast<int>(f) ? sides[1] : sides[0];
-      if (g < 0 || T.home[g] != T.home[f]) continue;
-      int x = -1;
-      for (const int c : T.faces[g])
-        if (c != u && c != v) x = c;
-      if (x < 0 || x == w || edges.of(w, x)[0] >= 0 || edges.of(w, x)[1] >= 0) continue;
-      const Face f1{w, u, x}, f2{w, x, v};
-      bool ok = true;
-      for (const auto* P : {&T.a, &T.b})
-        for (const Face& n : {f1, f2})
-          ok = ok && detail::positive(T.sphere, (*P)[n[0]], (*P)[n[1]], (*P)[n[2]]);
-      if (!ok) continue;
-      const double before = std::min(smallest_angle(T.a[u], T.a[v], T.a[w]), smallest_angle(T.a[v], T.a[u], T.a[x]));
-      const double after = std::min(smallest_angle(T.a[w], T.a[u], T.a[x]), smallest_angle(T.a[w], T.a[x], T.a[v]));
-      if (after <= before) continue;
-      T.faces[f] = f1;
-      T.faces[g] = f2;
-      edges.set(u, v, static_cast<int>(f), -1);
-      edges.set(u, v, g, -1);
-      edges.set(w, x, -1, static_cast<int>(f));
-      edges.set(w, x, -1, g);
-      edges.set(u, x, g, static_cast<int>(f));
-      edges.set(v, w, static_cast<int>(f), g);
-      ++flips;
-      break;
-    }
-  }
-  return flips;
 }
 
 MatrixX3d rows_of(const std::vector<Vec3>& points) {

@@ -1,8 +1,7 @@
 #pragma once
 // The common triangulation T while it is built: one connectivity with an embedding in each input's
-// parameter domain (a in the source's, b in the target's) and its position on the source surface.
-// It starts as the source mesh and only ever splits edges, so every face of T lies inside one source
-// face: lifted onto the source, T *is* the source surface.
+// parameter domain (a in the source's, b in the target's). It only ever splits edges and faces, at
+// points where both embeddings stay positive.
 
 #include <array>
 #include <unordered_map>
@@ -22,10 +21,7 @@ struct CommonMesh {
   std::vector<Face> faces;  // counter-clockwise seen from outside, like the inputs
   std::vector<Vec3> a;      // embedding in the source's domain (the source map, refined)
   std::vector<Vec3> b;      // embedding in the target's domain
-  std::vector<Vec3> x0;     // on the source surface (t = 0)
   std::vector<char> rim;    // disk: the vertex lies on the boundary circle (in both embeddings)
-  std::vector<int> home;    // per face: the source face it lies in (an edge between two faces of one
-                            // home may be flipped without leaving the source surface)
 
   int vertices() const { return static_cast<int>(a.size()); }
 };
@@ -46,22 +42,16 @@ class EdgeFaces {
 // two positive ones (on the sphere det(p, m, r) = det(p, q, r) / |p + q|).
 Vec3 domain_midpoint(bool sphere, bool rim_edge, const Vec3& p, const Vec3& q);
 
-// Splits edge (u, v) and the faces on both sides of it at its midpoint in both embeddings and on the
-// source surface (the edge lies in one source face, so its 3D midpoint is on the surface).
+// Splits edge (u, v) and the faces on both sides of it at its midpoint in both embeddings.
 // @return the new vertex; the faces split keep their index for the half at u, the half at v is new
 int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
 
 // The same at a given point of the edge, with the new vertex's positions given: for inserting a point
 // that lies on an edge. The caller checks the orientations.
-int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b, const Vec3& x0);
+int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b);
 
 // Splits face f 1-to-3 at a new vertex with the given positions (a point strictly inside it).
-int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b, const Vec3& x0);
-
-// Flips edges between faces of one home where that makes the smaller angle of the pair larger and
-// both new faces stay positive in a and b: slivers left by inserting points get their shape back.
-// Returns the number of flips.
-int flip_slivers(CommonMesh& T, double below_degrees);
+int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b);
 
 // Positions and faces as the library's row-major arrays (for the point locator and the results).
 MatrixX3d rows_of(const std::vector<Vec3>& points);

@@ -1,7 +1,6 @@
 #include "meshmorph/morph/morph.h"
 
 #include <chrono>
-#include <fstream>
 #include <future>
 
 #include "detail/linear_subdivision.h"
