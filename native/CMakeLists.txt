@@ -45,6 +45,7 @@ add_library(meshmorph_core STATIC
   src/correspond/map_walk.cpp
   src/correspond/coarse_domain.cpp
   src/correspond/approximation_phase.cpp
+  src/correspond/edge_flips.cpp
   src/correspond/common_triangulation.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <limits>
 
+#include "correspond/edge_flips.h"
 #include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "meshmorph/error.h"
@@ -17,15 +18,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The bound of the faces marked dirty (see the header), written into `error`; +infinity where a walk
-// gave up. `in_T` holds the face of T of every input vertex from the round before (-1: none yet); only
-// those in dirty faces are located again, from there.
+// Where a face of T is furthest from an input: an input vertex inside it (at barycentric `bary` of the
+// face), or a crossing of an input edge with its edge (u, v), `mu` of the way from u.
+struct WorstPoint {
+  double error = 0;
+  enum Kind { kNone, kInside, kOnEdge } kind = kNone;
+  Vec3 bary = Vec3::Zero();
+  int u = -1, v = -1;
+  double mu = 0;
+};
+
+void keep_worse(WorstPoint& worst, const WorstPoint& candidate) {
+  if (candidate.error > worst.error) worst = candidate;
+}
+
+// The bound of the faces marked dirty (see the header), with the point where it is reached, written into
+// `worst`; +infinity where a walk gave up. `in_T` holds the face of T of every input vertex from the
+// round before (-1: none yet); only those in dirty faces are located again, from there.
 std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
-                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<double>& error) {
+                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<WorstPoint>& worst) {
   const std::size_t m = T.faces.size();
-  error.resize(m, 0.0);
+  worst.resize(m);
   for (std::size_t f = 0; f < m; ++f)
-    if (dirty[f]) error[f] = 0.0;
+    if (dirty[f]) worst[f] = WorstPoint{};
   // The input's vertices inside T's faces.
   const PointLocator locator(rows_of(E), rows_of(T.faces), T.sphere ? WarpDomain::kSphere : WarpDomain::kDisk);
   const std::size_t ni = static_cast<std::size_t>(input.S().rows());
@@ -42,7 +57,11 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
     in_T[j] = at[j].face;
     const Face& f = T.faces[at[j].face];
     const Vec3 value = at[j].bary[0] * lifted.x[f[0]] + at[j].bary[1] * lifted.x[f[1]] + at[j].bary[2] * lifted.x[f[2]];
-    error[at[j].face] = std::max(error[at[j].face], (value - input.V().row(static_cast<Eigen::Index>(j)).transpose()).norm());
+    WorstPoint here;
+    here.error = (value - input.V().row(static_cast<Eigen::Index>(j)).transpose()).norm();
+    here.kind = WorstPoint::kInside;
+    here.bary = at[j].bary;
+    keep_worse(worst[at[j].face], here);
   }
   // The input's edges crossing the edges of dirty faces, each edge once.
   std::vector<long long> keys;
@@ -51,12 +70,16 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
       for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(T.faces[f][k], T.faces[f][(k + 1) % 3]));
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  std::vector<double> edge_error(keys.size(), 0.0);
+  std::vector<WorstPoint> edge_worst(keys.size());
   std::atomic<std::size_t> sampled{0};
   detail::parallel_blocks(keys.size(), [&](std::size_t begin, std::size_t end) {
     std::vector<InputMap::Crossing> crossings;
     for (std::size_t e = begin; e < end; ++e) {
       const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
+      WorstPoint& w = edge_worst[e];
+      const auto consider = [&](double error, double mu) {
+        if (error > w.error) w = {error, WorstPoint::kOnEdge, Vec3::Zero(), u, v, mu};
+      };
       if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
         // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
         // edge at 15 points instead, and count it (the report's sampled_edges).
@@ -66,23 +89,30 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
           Vec3 q = (1 - t) * E[u] + t * E[v];
           if (T.sphere) q.normalize();
           const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
-          edge_error[e] = std::max(edge_error[e], (on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm());
+          consider((on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm(), t);
         }
         continue;
       }
       for (const auto& c : crossings)
-        edge_error[e] = std::max(edge_error[e], (c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm());
+        consider((c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm(), c.mu);
     }
   });
   // An edge's error belongs to both faces beside it (the other one, if clean, measured it before).
-  const auto error_of = [&](int u, int v) {
+  const auto worst_of = [&](int u, int v) -> const WorstPoint& {
     const auto it = std::lower_bound(keys.begin(), keys.end(), detail::edge_key(u, v));
-    return edge_error[static_cast<std::size_t>(it - keys.begin())];
+    return edge_worst[static_cast<std::size_t>(it - keys.begin())];
   };
   for (std::size_t f = 0; f < m; ++f)
     if (dirty[f])
-      for (int k = 0; k < 3; ++k) error[f] = std::max(error[f], error_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
+      for (int k = 0; k < 3; ++k) keep_worse(worst[f], worst_of(T.faces[f][k], T.faces[f][(k + 1) % 3]));
   return sampled;
+}
+
+// A point of the domain: the corners' combination, back onto the sphere (or, on the disk's rim, the circle).
+Vec3 domain_point(bool onto_unit, const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& w) {
+  Vec3 x = w[0] * p + w[1] * q + w[2] * r;
+  if (onto_unit) x.normalize();
+  return x;
 }
 
 // Whether the lifted face faces against the target face under its centre in the domain.
@@ -94,6 +124,56 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
   if (T.sphere) centre.normalize();
   const SurfacePoint p = target.locate(centre, on_target[face[0]].face);
   return n.dot(target.normal(p.face)) < 0;
+}
+
+// Splits T where face f is furthest from the input: at that input vertex (inside the face), or at that
+// crossing (on its edge), in both embeddings at the same barycentric point, so the lifted face passes
+// through the input there. A point close to an edge goes onto the edge (no sliver beside it), and
+// points close to a corner are left to bisection. Returns false where it made no split (and the
+// exact test refused the new faces, or the point was at a corner).
+template <typename TouchEdge, typename Added>
+bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPoint& worst, const TouchEdge& touch_edge,
+                           std::vector<char>& touched, const Added& added) {
+  constexpr double kNearEdge = 0.15, kNearCorner = 0.15, kBesideCrossing = 1e-4;
+  const Face face = T.faces[f];
+  int u = worst.u, v = worst.v;
+  double mu = worst.mu;
+  if (worst.kind == WorstPoint::kInside) {
+    int smallest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (worst.bary[k] < worst.bary[smallest]) smallest = k;
+    if (worst.bary[smallest] >= kNearEdge) {
+      const Vec3 a = domain_point(T.sphere, T.a[face[0]], T.a[face[1]], T.a[face[2]], worst.bary);
+      const Vec3 b = domain_point(T.sphere, T.b[face[0]], T.b[face[1]], T.b[face[2]], worst.bary);
+      if (!face_split_keeps_positive(T, f, a, b)) return false;
+      touched[f] = 1;
+      split_face_at(T, edges, f, a, b);
+      added(face[0]);
+      return true;
+    }
+    // Onto the edge across the smallest coordinate's corner.
+    u = face[(smallest + 1) % 3];
+    v = face[(smallest + 2) % 3];
+    const double wu = worst.bary[(smallest + 1) % 3], wv = worst.bary[(smallest + 2) % 3];
+    mu = wv / std::max(wu + wv, 1e-300);
+  } else if (worst.kind == WorstPoint::kOnEdge) {
+    // Just beside the crossing, not on it: a vertex of T on an input edge would start the walks of its
+    // edges on that edge, where they cannot tell which face they begin in.
+    mu += kBesideCrossing;
+  } else {
+    return false;
+  }
+  if (mu < kNearCorner || mu > 1 - kNearCorner) return false;
+  const std::array<int, 2> sides = edges.of(u, v);
+  const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
+  const Vec3 w(1 - mu, mu, 0);
+  const Vec3 a = domain_point(T.sphere || rim_edge, T.a[u], T.a[v], T.a[u], w);
+  const Vec3 b = domain_point(T.sphere || rim_edge, T.b[u], T.b[v], T.b[u], w);
+  if (!split_keeps_positive(T, edges, u, v, a, b)) return false;
+  touch_edge(u, v);
+  split_edge_at(T, edges, u, v, a, b);
+  added(u);
+  return true;
 }
 
 }  // namespace
@@ -112,11 +192,18 @@ void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input
 
 ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
                                      double source_tolerance, double target_tolerance, int max_vertices,
-                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going) {
+                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going,
+                                     const RefineOptions& options) {
   const auto start = Clock::now();
   ApproximationReport report;
-  constexpr int kMaxRounds = 80;
-  std::vector<double> es, et;
+  // Rounds: each splits every face over its tolerance once, so faces shrink geometrically; the vertex
+  // cap bounds the total.
+  constexpr int kMaxRounds = 200;
+  // Splits at the worst points first; the faces still over after these rounds are where an input's map
+  // squeezes much surface into a sliver of its domain, and the worst point would only creep toward it
+  // round by round: bisection resolves them.
+  constexpr int kInsertionRounds = 16;
+  std::vector<WorstPoint> ws, wt;
   std::vector<char> against_s, against_t;
   std::vector<int> source_in_T, target_in_T;
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
@@ -124,10 +211,16 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
     lift(T, T.a, source, on_source);
     lift(T, T.b, target, on_target);
+    if (options.flips) {
+      std::vector<char> changed(T.faces.size(), 1);
+      for (std::size_t f = 0; f < before.size(); ++f) changed[f] = before[f] != T.faces[f];
+      report.edge_flips += flip_toward_surfaces(T, source, target, on_source, on_target, source_tolerance,
+                                                target_tolerance, changed);
+    }
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
-    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, es);
-    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, et);
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, wt);
     against_s.resize(T.faces.size(), 0);
     against_t.resize(T.faces.size(), 0);
     detail::parallel_for(T.faces.size(), [&](std::size_t f) {
@@ -136,17 +229,19 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       against_t[f] = faces_against(T, T.b, target, on_target.on, on_target.x, f);
     });
     before = T.faces;
-    std::vector<int> over;
+    // Faces over, worst first (by the larger of their two errors in units of the tolerance).
+    std::vector<std::pair<double, int>> over;
     report.source_max_error = report.max_error_percent = 0;
     report.source_faces_facing_against = report.faces_facing_against = 0;
     for (std::size_t f = 0; f < T.faces.size(); ++f) {
-      report.source_max_error = std::max(report.source_max_error, es[f]);
-      report.max_error_percent = std::max(report.max_error_percent, et[f]);
+      report.source_max_error = std::max(report.source_max_error, ws[f].error);
+      report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
       report.source_faces_facing_against += against_s[f];
       report.faces_facing_against += against_t[f];
       // Facing is reported, not refined on: where an input's own faces turn sharply (cow has 8 facing
       // against their neighbours), splitting would not end.
-      if (es[f] > source_tolerance || et[f] > target_tolerance) over.push_back(static_cast<int>(f));
+      const double ratio = std::max(ws[f].error / source_tolerance, wt[f].error / target_tolerance);
+      if (ratio > 1) over.emplace_back(-ratio, static_cast<int>(f));
     }
     report.faces_over = over.size();
     if (over.empty() || report.rounds >= kMaxRounds) break;
@@ -155,30 +250,52 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       break;
     }
     ++report.rounds;
-    // Each face over its tolerance has its longest edge in that side's domain split (both faces beside
-    // it): longest-edge bisection in the domain keeps the shapes bounded and the faces shrinking, which
-    // lengths on the surface do not where a map squeezes much surface into little domain.
-    std::vector<std::pair<int, int>> split;
-    for (const int f : over) {
-      const std::vector<Vec3>& E = et[f] > target_tolerance ? T.b : T.a;
+    std::sort(over.begin(), over.end());
+    EdgeFaces edges(T.faces);
+    std::vector<char> touched(T.faces.size(), 0);
+    const int vertices_before = T.vertices();
+    const auto added = [&](int u) {  // the new vertex's lifting searches start where u's did
+      on_source.on.push_back({on_source.on[u].face, Vec3::Zero()});
+      on_target.on.push_back({on_target.on[u].face, Vec3::Zero()});
+    };
+    const auto touch_edge = [&](int u, int v) {
+      for (const int g : edges.of(u, v))
+        if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[g] = 1;  // new faces are not in `over`
+    };
+    for (const auto& [ratio, f] : over) {
+      if (T.vertices() >= max_vertices) break;
+      if (touched[f]) continue;  // changed by a split before in this round: measured again next round
+      const bool on_target_side = wt[f].error / target_tolerance >= ws[f].error / source_tolerance;
+      const std::vector<Vec3>& E = on_target_side ? T.b : T.a;
+      const Face face = T.faces[f];
+      if (options.insert_worst_points && report.rounds <= kInsertionRounds &&
+          insert_at_worst_point(T, edges, f, on_target_side ? wt[f] : ws[f], touch_edge, touched, added)) {
+        ++report.point_insertions;
+        continue;
+      }
+      // Otherwise longest-edge bisection in the domain of the side over: it keeps the shapes bounded and
+      // the faces shrinking, which lengths on the surface do not where a map squeezes much surface into
+      // little domain.
       const auto length = [&](int u, int v) { return (E[u] - E[v]).squaredNorm(); };
-      const Face& face = T.faces[f];
       int longest = 0;
       for (int k = 1; k < 3; ++k)
         if (length(face[k], face[(k + 1) % 3]) > length(face[longest], face[(longest + 1) % 3])) longest = k;
-      split.push_back(std::minmax(face[longest], face[(longest + 1) % 3]));
-    }
-    std::sort(split.begin(), split.end());
-    split.erase(std::unique(split.begin(), split.end()), split.end());
-    EdgeFaces edges(T.faces);
-    for (const auto& [u, v] : split) {
-      if (T.vertices() >= max_vertices) break;
-      if (edges.of(u, v)[0] < 0 && edges.of(u, v)[1] < 0) continue;
+      const int u = face[longest], v = face[(longest + 1) % 3];
+      if (!midpoint_split_keeps_positive(T, edges, u, v)) {
+        // A sliver (its corners nearly on one line in the domain, where rounding puts the midpoint on
+        // the far side): flipping its longest edge removes it, where both embeddings allow.
+        ++report.refused_splits;
+        touch_edge(u, v);
+        if (flip_edge(T, edges, u, v)) ++report.edge_flips;
+        continue;
+      }
+      touch_edge(u, v);
       split_edge(T, edges, u, v);
-      on_source.on.push_back({on_source.on[u].face, Vec3::Zero()});  // where its searches start
-      on_target.on.push_back({on_target.on[u].face, Vec3::Zero()});
+      added(u);
       ++report.edge_splits;
     }
+    // A round that added no vertex would repeat itself (flips alone): the faces still over are reported.
+    if (T.vertices() == vertices_before) break;
   }
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;

@@ -27,11 +27,17 @@ struct Lifting {
 // input; l.on[i].face, where given, is the face its search starts from.
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l);
 
+struct RefineOptions {
+  bool insert_worst_points = true;  // split at each face's worst point; false: longest-edge bisection only
+  bool flips = true;                // flip toward the diagonal that follows both surfaces (edge_flips.h)
+};
+
 // Refines T until every face is within its tolerance of both inputs by the bound above (in each
 // input's units) and faces the same way as each input under its centre, or T reaches `max_vertices`.
 // The report's errors are in the inputs' units until the caller scales them.
 ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
                                      double source_tolerance, double target_tolerance, int max_vertices,
-                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going);
+                                     Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going,
+                                     const RefineOptions& options = {});
 
 }  // namespace meshmorph::correspond

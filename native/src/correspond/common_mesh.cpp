@@ -40,6 +40,37 @@ int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
                        domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]));
 }
 
+bool midpoint_split_keeps_positive(const CommonMesh& T, const EdgeFaces& edges, int u, int v) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
+  return split_keeps_positive(T, edges, u, v, domain_midpoint(T.sphere, rim_edge, T.a[u], T.a[v]),
+                              domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]));
+}
+
+bool split_keeps_positive(const CommonMesh& T, const EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  for (const auto& [E, m] : {std::make_pair(&T.a, a), std::make_pair(&T.b, b)}) {
+    const std::vector<Vec3>& P = *E;
+    for (const int f : sides) {
+      if (f < 0) continue;
+      const Face& face = T.faces[f];
+      int k = 0;
+      while (face[k] == u || face[k] == v) ++k;  // the corner across the edge
+      const int w = face[k], p = face[(k + 1) % 3], q = face[(k + 2) % 3];  // (w, p, q) counter-clockwise
+      if (!detail::positive(T.sphere, P[w], P[p], m) || !detail::positive(T.sphere, P[w], m, P[q])) return false;
+    }
+  }
+  return true;
+}
+
+bool face_split_keeps_positive(const CommonMesh& T, int f, const Vec3& a, const Vec3& b) {
+  const Face& face = T.faces[f];
+  for (const auto& [E, m] : {std::make_pair(&T.a, a), std::make_pair(&T.b, b)})
+    for (int k = 0; k < 3; ++k)
+      if (!detail::positive(T.sphere, (*E)[face[k]], (*E)[face[(k + 1) % 3]], m)) return false;
+  return true;
+}
+
 int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b) {
   const int m = T.vertices();
   T.a.push_back(a);
@@ -85,6 +116,50 @@ int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_p
     edges.set(q, w, f, g);
   }
   return m;
+}
+
+bool edge_quad(const CommonMesh& T, const EdgeFaces& edges, int u, int v, EdgeQuad& quad) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  if (sides[0] < 0 || sides[1] < 0) return false;
+  int found = 0;
+  for (const int f : sides) {
+    const Face& face = T.faces[f];
+    for (int k = 0; k < 3; ++k) {
+      if (face[k] == u && face[(k + 1) % 3] == v) {
+        quad.faces[0] = f;
+        quad.w = face[(k + 2) % 3];
+        found |= 1;
+      } else if (face[k] == v && face[(k + 1) % 3] == u) {
+        quad.faces[1] = f;
+        quad.z = face[(k + 2) % 3];
+        found |= 2;
+      }
+    }
+  }
+  return found == 3 && quad.w != quad.z;
+}
+
+bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
+  EdgeQuad q{};
+  if (!edge_quad(T, edges, u, v, q)) return false;
+  const std::array<int, 2> existing = edges.of(q.w, q.z);
+  if (existing[0] >= 0 || existing[1] >= 0) return false;
+  // The quad u, z, v, w (counter-clockwise) cut along (w, z) instead: (u, z, w) and (z, v, w).
+  for (const std::vector<Vec3>* E : {&T.a, &T.b}) {
+    const std::vector<Vec3>& P = *E;
+    if (!detail::positive(T.sphere, P[u], P[q.z], P[q.w]) || !detail::positive(T.sphere, P[q.z], P[v], P[q.w]))
+      return false;
+  }
+  const int f0 = q.faces[0], f1 = q.faces[1];
+  T.faces[f0] = {u, q.z, q.w};
+  T.faces[f1] = {q.z, v, q.w};
+  edges.set(u, v, f0, -1);
+  edges.set(u, v, f1, -1);
+  edges.set(v, q.w, f0, f1);  // (v, w) was f0's, now f1's
+  edges.set(u, q.z, f1, f0);  // (u, z) was f1's, now f0's
+  edges.set(q.w, q.z, -1, f0);
+  edges.set(q.w, q.z, -1, f1);
+  return true;
 }
 
 MatrixX3d rows_of(const std::vector<Vec3>& points) {

@@ -42,6 +42,16 @@ class EdgeFaces {
 // two positive ones (on the sphere det(p, m, r) = det(p, q, r) / |p + q|).
 Vec3 domain_midpoint(bool sphere, bool rim_edge, const Vec3& p, const Vec3& q);
 
+// Whether splitting (u, v) at its midpoints leaves the faces beside it positive in both embeddings by the
+// exact test: true in exact arithmetic, but the rounded midpoint of a sliver's edge can fall on its
+// far side.
+bool midpoint_split_keeps_positive(const CommonMesh& T, const EdgeFaces& edges, int u, int v);
+
+// The same for a split of (u, v) at given points (a in T.a's domain, b in T.b's), and of face f at a
+// point inside it.
+bool split_keeps_positive(const CommonMesh& T, const EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b);
+bool face_split_keeps_positive(const CommonMesh& T, int f, const Vec3& a, const Vec3& b);
+
 // Splits edge (u, v) and the faces on both sides of it at its midpoint in both embeddings.
 // @return the new vertex; the faces split keep their index for the half at u, the half at v is new
 int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
@@ -52,6 +62,18 @@ int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a, 
 
 // Splits face f 1-to-3 at a new vertex with the given positions (a point strictly inside it).
 int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const Vec3& b);
+
+// The two faces beside the interior edge (u, v) with their third corners: faces[0] = (u, v, w) and
+// faces[1] = (v, u, z) in their own orientation; false for a rim edge or an edge not in T.
+struct EdgeQuad {
+  int faces[2];
+  int w, z;
+};
+bool edge_quad(const CommonMesh& T, const EdgeFaces& edges, int u, int v, EdgeQuad& quad);
+
+// Replaces the edge (u, v) by (w, z) where that keeps both embeddings positive (exact test) and (w, z)
+// is not an edge already; the two faces keep their indices. Returns whether it flipped.
+bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
 
 // Positions and faces as the library's row-major arrays (for the point locator and the results).
 MatrixX3d rows_of(const std::vector<Vec3>& points);

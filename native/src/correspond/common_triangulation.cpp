@@ -71,6 +71,9 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
           {"approximation",
            {{"rounds", a.rounds},
             {"edge_splits", a.edge_splits},
+            {"edge_flips", a.edge_flips},
+            {"refused_splits", a.refused_splits},
+            {"point_insertions", a.point_insertions},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
             {"faces_over", a.faces_over},
@@ -107,7 +110,8 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
   const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;
   report.approximation = correspond::refine_onto_both(
       T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
-      report.vertex_cap, on_source, on_target, options.keep_going);
+      report.vertex_cap, on_source, on_target, options.keep_going,
+      {options.insert_worst_points, options.flips});
   report.approximation.source_max_error /= source_unit;
   report.approximation.max_error_percent /= target_unit;
 

@@ -25,6 +25,9 @@ struct CorrespondPhaseReport {
 struct ApproximationReport {
   int rounds = 0;
   int edge_splits = 0;
+  int point_insertions = 0;              // splits at a face's worst point (an input vertex or crossing)
+  int edge_flips = 0;
+  int refused_splits = 0;                // midpoint splits that rounding would have folded, not made                    // toward the diagonal that follows both surfaces (edge_flips.h)
   double max_error_percent = 0;          // the bound after refining on the target, % of its bounding-box diagonal
   double source_max_error = 0;           // the same on the source, % of its diagonal
   std::size_t faces_over = 0;            // faces still over the tolerance (when the vertex cap stopped it)
@@ -50,6 +53,11 @@ struct CommonTriangulationOptions {
   double tolerance_percent = 0.25;
   // The most vertices T may get; 0: 2 (N_s + N_t) + 20,000. The report says when it stopped refining.
   int max_vertices = 0;
+  // Flip edges toward the diagonal that follows both surfaces while refining (off: splits only, to compare).
+  bool flips = true;
+  // Split each face over the tolerance where it is furthest from the input (false: at its longest edge's
+  // midpoint in the domain, to compare).
+  bool insert_worst_points = true;
   // Called inside the long loops; returning false cancels (CancelledError).
   std::function<bool()> keep_going;
 };

@@ -1,0 +1,101 @@
+#include "correspond/edge_flips.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "detail/edge_key.h"
+#include "detail/parallel_for.h"
+#include "detail/triangle_angles.h"
+
+namespace meshmorph::correspond {
+namespace {
+
+// One side's largest distance between the lifted edge and its chord, at three points.
+double side_deviation(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted, int u,
+                      int v) {
+  double worst = 0;
+  for (const double t : {0.25, 0.5, 0.75}) {
+    Vec3 q = (1 - t) * E[u] + t * E[v];
+    if (sphere) q.normalize();
+    const Vec3 on_surface = input.lift(input.locate(q, lifted.on[u].face));
+    worst = std::max(worst, (on_surface - ((1 - t) * lifted.x[u] + t * lifted.x[v])).norm());
+  }
+  return worst;
+}
+
+// The smallest corner angle of the triangles in the given embeddings (chords on the sphere).
+double smallest_angle(const std::vector<const std::vector<Vec3>*>& embeddings, const std::vector<Face>& triangles) {
+  double smallest = M_PI;
+  for (const std::vector<Vec3>* E : embeddings)
+    for (const Face& t : triangles)
+      for (int k = 0; k < 3; ++k)
+        smallest = std::min(smallest, detail::angle_at((*E)[t[k]], (*E)[t[(k + 1) % 3]], (*E)[t[(k + 2) % 3]]));
+  return smallest;
+}
+
+struct Candidate {
+  int u, v;
+  double gain;  // the current diagonal's deviation minus the other's
+};
+
+}  // namespace
+
+double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source, const InputMap& target,
+                      const Lifting& on_source, const Lifting& on_target, double source_tolerance,
+                      double target_tolerance) {
+  return std::max(side_deviation(T.sphere, T.a, source, on_source, u, v) / source_tolerance,
+                  side_deviation(T.sphere, T.b, target, on_target, u, v) / target_tolerance);
+}
+
+int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
+                         const Lifting& on_target, double source_tolerance, double target_tolerance,
+                         const std::vector<char>& near) {
+  constexpr double kWorthFlipping = 0.1, kBetterBy = 0.7, kSmallestAngle = 5 * M_PI / 180,
+                   kSmallestSurfaceAngle = 1 * M_PI / 180;
+  EdgeFaces edges(T.faces);
+  std::vector<long long> keys;
+  for (std::size_t f = 0; f < T.faces.size(); ++f)
+    if (near.empty() || near[f])
+      for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(T.faces[f][k], T.faces[f][(k + 1) % 3]));
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+
+  std::vector<Candidate> candidates(keys.size(), Candidate{-1, -1, 0});
+  detail::parallel_for(keys.size(), [&](std::size_t e) {
+    const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
+    EdgeQuad q{};
+    if (!edge_quad(T, edges, u, v, q)) return;
+    const double now = edge_deviation(T, u, v, source, target, on_source, on_target, source_tolerance, target_tolerance);
+    if (now <= kWorthFlipping) return;
+    // No flip makes slivers in a domain (later splits there would round to folds, and the maps
+    // between the domains would stretch without bound), beyond those already there.
+    // Nor does it make faces of no area on a surface (edges along one input edge make them).
+    const std::vector<Face> old_faces = {T.faces[q.faces[0]], T.faces[q.faces[1]]};
+    const std::vector<Face> new_faces = {{u, q.z, q.w}, {q.z, v, q.w}};
+    if (smallest_angle({&T.a, &T.b}, new_faces) < std::min(kSmallestAngle, smallest_angle({&T.a, &T.b}, old_faces))) return;
+    if (smallest_angle({&on_source.x, &on_target.x}, new_faces) <
+        std::min(kSmallestSurfaceAngle, smallest_angle({&on_source.x, &on_target.x}, old_faces)))
+      return;
+    const double other =
+        edge_deviation(T, q.w, q.z, source, target, on_source, on_target, source_tolerance, target_tolerance);
+    if (other < kBetterBy * now) candidates[e] = {u, v, now - other};
+  });
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.u < 0; }),
+                   candidates.end());
+  // The largest gains first; ties by vertex indices, so the result does not depend on the threads.
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+    return x.gain != y.gain ? x.gain > y.gain : std::make_pair(x.u, x.v) < std::make_pair(y.u, y.v);
+  });
+  std::vector<char> touched(T.faces.size(), 0);
+  int flips = 0;
+  for (const Candidate& c : candidates) {
+    EdgeQuad q{};
+    if (!edge_quad(T, edges, c.u, c.v, q) || touched[q.faces[0]] || touched[q.faces[1]]) continue;
+    if (!flip_edge(T, edges, c.u, c.v)) continue;
+    touched[q.faces[0]] = touched[q.faces[1]] = 1;
+    ++flips;
+  }
+  return flips;
+}
+
+}  // namespace meshmorph::correspond

@@ -1,0 +1,28 @@
+#pragma once
+// Edge flips that make T follow both surfaces: where the diagonal across two faces of T cuts through
+// a crease or a ridge of an input (a horn's edge, a cube's edge), the lifted faces bend away from the
+// surface and only many small splits would bring them back. Flipping to the other diagonal, where it
+// lies along the surface, does that with no new vertex (data-dependent triangulation).
+
+#include <vector>
+
+#include "correspond/approximation_phase.h"
+
+namespace meshmorph::correspond {
+
+// How far the edge (u, v), lifted onto each input, strays from the straight chord between its lifted
+// ends, at a quarter, half and three quarters of the way; the larger of the two sides, each in units of
+// its tolerance.
+double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source, const InputMap& target,
+                      const Lifting& on_source, const Lifting& on_target, double source_tolerance,
+                      double target_tolerance);
+
+// One sweep over the interior edges of the faces marked in `near` (every face where it is empty):
+// each edge whose deviation is above a tenth of the tolerance is flipped where the other diagonal
+// strays less than 0.7 of it and the flip keeps both embeddings positive. An edge beside a face
+// flipped earlier in the sweep waits for the next one. Returns the number of flips.
+int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
+                         const Lifting& on_target, double source_tolerance, double target_tolerance,
+                         const std::vector<char>& near);
+
+}  // namespace meshmorph::correspond
