@@ -103,6 +103,8 @@ def expect_error(*words):
 
 def test_bake_cow_into_triceratops():
     cow, triceratops = cow_and_triceratops()
+    # The plain linear bake, Basis and Target alone; the in-betweens are test_bake_in_betweens.py's.
+    bpy.context.scene.meshmorph.in_betweens = 0
     inputs = fingerprint(cow), fingerprint(triceratops)
     obj, job, result = bake.bake(bpy.context)
     assert results() == [obj]
@@ -368,6 +370,7 @@ def test_baked_file_plays_and_renders_without_the_add_on():
         obj.hide_render = True
     triceratops.scale = (0.07, 0.07, 0.07)
     bpy.context.view_layer.update()
+    bpy.context.scene.meshmorph.in_betweens = 0  # Target alone; test_bake_in_betweens.py plays the chain
     obj, _, _ = bake.bake(bpy.context)
     with tempfile.TemporaryDirectory() as folder:
         blend, script, png = (os.path.join(folder, name) for name in ("farm.blend", "check.py", "frame.png"))

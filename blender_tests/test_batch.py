@@ -43,7 +43,8 @@ def results():
 def check_result(source_name, target_name, frames):
     [obj] = results()
     assert obj.name == f"{source_name} to {target_name} morph"
-    assert [k.name for k in obj.data.shape_keys.key_blocks] == ["Basis", "Target"]
+    names = [k.name for k in obj.data.shape_keys.key_blocks]
+    assert names[0] == "Basis" and names[-1] == "Target" and len(names) == 2 + 8, names  # 8 in-betweens
     source = bpy.data.objects[source_name]
     assert obj.meshmorph.made_from_source == source
     assert bpy.context.scene.meshmorph.source == source
@@ -53,7 +54,8 @@ def check_result(source_name, target_name, frames):
     key = obj.data.shape_keys.key_blocks["Target"]
     for frame, value in ((frames[0], 0.0), ((frames[0] + frames[1]) / 2, 0.5), (frames[1], 1.0)):
         bpy.context.scene.frame_set(int(frame), subframe=frame % 1)
-        assert abs(key.value - value) < 1e-5, (frame, key.value)
+        assert abs(obj["morph"] - value) < 1e-5, (frame, obj["morph"])
+        assert abs(key.value - max(0.0, 9 * value - 8)) < 1e-5, (frame, key.value)
     return obj
 
 

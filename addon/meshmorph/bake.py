@@ -51,6 +51,8 @@ class BakeJob:
     messages: list = field(default_factory=list)  # (level, text) for self.report
     method: str = "thesis"  # api.morph's method
     tolerance_percent: float = 0.25
+    interpolation: str = "arap"  # api.interpolate's method
+    in_betweens: int = 8  # shape keys between Basis and Target
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
@@ -129,7 +131,8 @@ def prepare(context, check_frames=True):
     else:
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
-                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance)
+                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
+                   settings.interpolation.lower(), settings.in_betweens)
 
 
 def _named(message, job):
@@ -140,12 +143,28 @@ def _named(message, job):
     return f"{job.source_name}: {message}"
 
 
+MORPH_SHARE = 0.9  # of the progress bar; the in-betweens take the rest
+
+
 def run(job, progress=None):
-    """The library call; no Blender data is touched, so it may run on another thread."""
+    """The library calls, the morph then its in-betweens; no Blender data is touched, so it may run on
+    another thread. The library's result with "in_betweens": the shapes at t = i / (K + 1), i = 1..K."""
     api = _load_api()
+    morph_progress = None if progress is None else lambda f, stage: progress(MORPH_SHARE * f, stage)
     try:
-        return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        result = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
+                           progress=morph_progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        ts = [i / (job.in_betweens + 1) for i in range(1, job.in_betweens + 1)]
+        started = time.perf_counter()
+        stage = f"{job.interpolation} in-betweens"
+        step_progress = None if progress is None else \
+            lambda f: progress(MORPH_SHARE + (1 - MORPH_SHARE) * f, stage)
+        if step_progress is not None and step_progress(0.0) is False:
+            raise api.CancelledError("cancelled")
+        result["in_betweens"] = api.interpolate(result["faces"], result["source"], result["target"], ts,
+                                                method=job.interpolation, progress=step_progress) if ts else []
+        result["report"]["seconds"]["in_betweens"] = time.perf_counter() - started
+        return result
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
@@ -159,11 +178,24 @@ def finish(context, job, result):
         raise BakeError(f"{job.source_name if source is None else job.target_name}: the object was removed "
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
-                                   job.matrix, job.frame_start, job.frame_end)
-    metamesh = result["report"]["metamesh"]
+                                   job.matrix, job.frame_start, job.frame_end, result.get("in_betweens", ()))
+    metamesh, seconds = result["report"]["metamesh"], result["report"]["seconds"]
+    between = (f", {job.in_betweens} {'ARAP' if job.interpolation == 'arap' else 'linear'} in-betweens "
+               f"({seconds.get('in_betweens', 0.0):.1f} s)") if job.in_betweens else ", linear (no in-betweens)"
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
-                                 f"{result['report']['seconds']['total']:.1f} s"))
+                                 f"{seconds['total']:.1f} s{between}"))
     return obj
+
+
+def include_frames(scene, job):
+    """Widens the scene's frame range to hold the bake's frames, for playback in the GUI; a message says
+    so when it changed."""
+    start, end = min(scene.frame_start, job.frame_start), max(scene.frame_end, job.frame_end)
+    if (start, end) != (scene.frame_start, scene.frame_end):
+        # frame_end first: Blender moves the end when the start passes it.
+        scene.frame_end, scene.frame_start = end, start
+        job.messages.append(("INFO", f"{scene.name}: frame range set to {start}-{end} to include the morph's "
+                                     f"frames {job.frame_start}-{job.frame_end}"))
 
 
 def bake(context, progress=None):
@@ -198,8 +230,8 @@ def _print_progress(fraction, stage):
 
 
 class MESHMORPH_OT_bake(bpy.types.Operator):
-    """Bake the morph of the scene's source into its target as a new object with shape keys Basis and
-    Target, keyframed over the frame range (Esc cancels)"""
+    """Bake the morph of the scene's source into its target as a new object with shape keys Basis, the
+    in-betweens and Target, played by its morph control over the frame range (Esc cancels)"""
 
     bl_idname = "meshmorph.bake"
     bl_label = "Bake Morph"
@@ -217,6 +249,7 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
     def execute(self, context):
         try:
             obj, job, _ = bake(context, _print_progress if bpy.app.background else None)
+            include_frames(context.scene, job)
         except BakeError as error:
             return self._fail(error)
         except Exception as error:  # a bug, or a module that does not match api.py: a report, not a traceback
@@ -305,6 +338,7 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             if error is not None:
                 raise error
             finish(context, self._job, self._state["result"])
+            include_frames(context.scene, self._job)
         except BakeError as failure:
             return self._fail(failure)
         except Exception as failure:  # a bug must still end the modal operator cleanly
@@ -358,6 +392,8 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         layout.prop(settings, "method")
         if settings.method == "COMMON":
             layout.prop(settings, "tolerance")
+        layout.prop(settings, "interpolation")
+        layout.prop(settings, "in_betweens")
         row = layout.row(align=True)
         row.scale_y = 1.4
         row.enabled = not is_running()

@@ -1,13 +1,10 @@
-"""The baked morph as Blender data: a new object holding the metamesh, shape keys Basis (t = 0) and
-Target (t = 1), and a 0-1 "morph" control.
+"""The baked morph as Blender data: a new object holding the metamesh, shape keys Basis (t = 0), the
+in-betweens and Target (t = 1), and a 0-1 "morph" control.
 
 The control is a custom property "morph" on the result object, keyframed 0 -> 1 over the scene's
 frame range with keyframe_insert (so the keys follow the user's interpolation preference and work
-with Blender 4.4+ slotted actions). Target's value is driven by it through the driver expression
-"morph", a simple expression that Blender evaluates without Python: the .blend plays and renders on
-a machine without the add-on and with Python auto-run off. Target's value is not keyframed itself: a
-driver overrides keys on the same property, so keys there would be dead; retime the morph on the
-"morph" channel instead.
+with Blender 4.4+ slotted actions). The shape keys follow it through simple-expression drivers and
+are also keyed as an action for exporters; shape_keys.py says how and why.
 
 Only objects this module made (Object.meshmorph.role == "RESULT") are ever removed or replaced.
 """
@@ -15,7 +12,9 @@ Only objects this module made (Object.meshmorph.role == "RESULT") are ever remov
 import bpy
 import numpy as np
 
-CONTROL = "morph"
+from . import shape_keys
+
+CONTROL = shape_keys.CONTROL
 CONTROL_PATH = f'["{CONTROL}"]'
 
 
@@ -81,35 +80,24 @@ def collection_for(context, obj):
     return context.scene.collection
 
 
-def _add_control(obj, key_block, frame_start, frame_end):
+def _add_control(obj, frame_start, frame_end):
     obj[CONTROL] = 0.0
     obj.id_properties_ui(CONTROL).update(
         min=0.0, max=1.0, soft_min=0.0, soft_max=1.0, default=0.0,
-        description="Morph from the source (0) to the target (1); drives the Target shape key")
+        description="Morph from the source (0) to the target (1); drives the shape keys")
     for frame, value in ((frame_start, 0.0), (frame_end, 1.0)):
         obj[CONTROL] = value
         obj.keyframe_insert(data_path=CONTROL_PATH, frame=frame, group="meshmorph")
     obj[CONTROL] = 0.0
     obj.property_overridable_library_set(CONTROL_PATH, True)  # animatable where the result is linked
 
-    driver = key_block.driver_add("value").driver
-    driver.type = "SCRIPTED"
-    variable = driver.variables.new()
-    variable.name = CONTROL
-    variable.type = "SINGLE_PROP"
-    variable.targets[0].id_type = "OBJECT"
-    variable.targets[0].id = obj
-    variable.targets[0].data_path = CONTROL_PATH
-    driver.expression = CONTROL
-    # Blender runs simple expressions without Python; anything else needs auto-run on the farm.
-    assert driver.is_simple_expression, driver.expression
 
-
-def build_result(context, source, target, faces, at_start, at_end, matrix, frame_start, frame_end):
+def build_result(context, source, target, faces, at_start, at_end, matrix, frame_start, frame_end, in_betweens=()):
     """Makes the result object and replaces earlier results of the same source and target.
 
     at_start / at_end are the metamesh positions at t = 0 and t = 1 in the result's own coordinates
-    and matrix its matrix_world (identity for world space, the source's for object space)."""
+    and matrix its matrix_world (identity for world space, the source's for object space);
+    in_betweens the shapes at t = i / (K + 1), i = 1..K, in order."""
     name = result_name(source.name, target.name)
     mesh = new_mesh(name, at_start, faces)
     remove_objects(find_results(source, target))
@@ -122,11 +110,10 @@ def build_result(context, source, target, faces, at_start, at_end, matrix, frame
     obj.meshmorph.made_from_target = target
     obj[BAKED_AS] = obj.name
 
-    obj.shape_key_add(name="Basis", from_mix=False)
-    key_block = obj.shape_key_add(name="Target", from_mix=False)
-    key_block.data.foreach_set("co", np.ascontiguousarray(at_end, dtype=np.float32).ravel())
-    key_block.slider_min, key_block.slider_max = 0.0, 1.0
+    blocks = shape_keys.add_keys(obj, list(in_betweens) + [at_end])
     mesh.shape_keys.name = name
     mesh.update()
-    _add_control(obj, key_block, frame_start, frame_end)
+    _add_control(obj, frame_start, frame_end)
+    shape_keys.key_action(obj, blocks, frame_start, frame_end)
+    shape_keys.drive(obj, blocks)
     return obj

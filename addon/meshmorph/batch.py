@@ -2,14 +2,16 @@
 
     blender -b --factory-startup --python-exit-code 1 --python addon/meshmorph/batch.py -- \\
         --source S --target T --pairs P.json --out OUT.blend \\
-        [--frame-start A --frame-end B] [--space world|object] [--up y|z] [--blend IN.blend]
+        [--frame-start A --frame-end B] [--space world|object] [--up y|z] [--blend IN.blend] \\
+        [--interpolation arap|linear] [--in-betweens K]
 
 S and T are mesh files (.off .obj .ply .stl, read with meshmorph.api.read_mesh) or names of mesh
 objects in the opened .blend (`blender -b IN.blend --python ...` or --blend IN.blend). A file becomes
 a new object named after the file; its vertices are turned from Y-up (the convention of OBJ and of
 the libcgal-demo meshes) to Blender's Z-up, (x, y, z) -> (x, -z, y), as Blender's OBJ importer does,
 unless --up z. Vertex order is kept, so the pairs' indices stay valid. Without a .blend the job
-starts from an empty file and sets the scene's frame range to the morph's.
+starts from an empty file and sets the scene's frame range to the morph's. The in-betweens (default 8,
+ARAP, as in the add-on) are shape keys chained on the morph control; 0 gives a linear morph.
 
 The pairs, the target and the settings are stored on the source object and the scene, exactly as the
 Morph tab stores them, and the bake is the add-on's (meshmorph.bake.bake). OUT.blend is saved at its
@@ -45,7 +47,11 @@ def parse_arguments(argv):
     parser.add_argument("--space", choices=("world", "object"), default="world")
     parser.add_argument("--up", choices=("y", "z"), default="y")
     parser.add_argument("--blend")
+    parser.add_argument("--interpolation", choices=("arap", "linear"), default="arap")
+    parser.add_argument("--in-betweens", type=int, default=8)
     args = parser.parse_args(argv)
+    if not 0 <= args.in_betweens <= 64:
+        raise BatchError(f"--in-betweens {args.in_betweens}: must be from 0 to 64")
     if not args.out.endswith(".blend"):
         raise BatchError(f"--out {args.out}: must name a .blend file")
     return args
@@ -129,6 +135,7 @@ def run(argv, context=None):
     if args.frame_end is not None:
         settings.frame_end = args.frame_end
     settings.space = args.space.upper()
+    settings.interpolation, settings.in_betweens = args.interpolation.upper(), args.in_betweens
     if not bpy.data.filepath:
         context.scene.frame_start, context.scene.frame_end = settings.frame_start, settings.frame_end
 

@@ -60,6 +60,17 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
     tolerance: FloatProperty(
         name="Tolerance", default=0.25, min=0.01, max=5.0, precision=2, subtype="PERCENTAGE",
         description="Common Triangulation: the largest distance of the result from each input, in % of its size")
+    interpolation: EnumProperty(
+        name="Interpolation",
+        items=(("ARAP", "As Rigid As Possible", "In-betweens that turn and stretch each face rather than slide its "
+                                                "vertices: parts that rotate keep their volume"),
+               ("LINEAR", "Linear", "Straight lines from the source's vertices to the target's; turning parts "
+                                    "shrink on the way")),
+        default="ARAP")
+    in_betweens: IntProperty(
+        name="In-betweens", default=8, min=0, max=64,
+        description="Shape keys between Basis and Target, chained so the morph control plays the chosen "
+                    "interpolation's path; 0 gives Target alone, a linear morph")
     show_markers: BoolProperty(name="Show Markers", default=True,
                                description="Draw numbered pair markers and their links in the viewport")
 
