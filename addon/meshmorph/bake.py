@@ -164,6 +164,8 @@ def run(job, progress=None):
         result["in_betweens"] = api.interpolate(result["faces"], result["source"], result["target"], ts,
                                                 method=job.interpolation, progress=step_progress) if ts else []
         result["report"]["seconds"]["in_betweens"] = time.perf_counter() - started
+        if progress is not None:
+            progress(1.0, "done")
         return result
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
