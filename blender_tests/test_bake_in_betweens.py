@@ -198,6 +198,23 @@ def test_linear_and_no_in_betweens_are_options():
     check_drivers_and_action(obj, 0, 1, 61)
 
 
+def test_update_export_keys_follows_a_retimed_control():
+    cow_and_small_triceratops(frame_start=1, frame_end=31)
+    bpy.context.scene.meshmorph.in_betweens = 4
+    obj, _, _ = bake.bake(bpy.context)
+    control = shape_keys.control_fcurve(obj)
+    end = control.keyframe_points[-1]
+    for point in (end.co, end.handle_left, end.handle_right):
+        point.x += 20  # the morph now ends at frame 51
+    control.update()
+    bpy.context.scene.frame_set(41)
+    fcurve = obj.data.shape_keys.animation_data.action.fcurves.find('key_blocks["Target"].value')
+    assert fcurve.evaluate(41) > 0.99 and obj.data.shape_keys.key_blocks["Target"].value < 0.5  # stale
+    bpy.context.view_layer.objects.active = obj
+    assert bpy.ops.meshmorph.update_export_keys() == {"FINISHED"}
+    check_drivers_and_action(obj, 4, 1, 51)
+
+
 def test_operator_widens_the_scene_frame_range():
     cow_and_small_triceratops(frame_start=5, frame_end=300)
     scene = bpy.context.scene

@@ -152,6 +152,31 @@ class MESHMORPH_OT_stage_previews(bpy.types.Operator):
         return {"FINISHED"}
 
 
-CLASSES = (MESHMORPH_OT_bake, MESHMORPH_OT_stage_previews)
+class MESHMORPH_OT_update_export_keys(bpy.types.Operator):
+    """Key the baked result's shape keys again from its morph control, after the control was retimed:
+    the drivers play in Blender, exporters (glTF) read these keys"""
+
+    bl_idname = "meshmorph.update_export_keys"
+    bl_label = "Update Export Keys"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.active_object
+        return obj is not None and obj.meshmorph.role == "RESULT" and obj.data.shape_keys is not None
+
+    def execute(self, context):
+        from . import shape_keys
+
+        obj = context.active_object
+        frames = shape_keys.rekey(obj)
+        if frames is None:
+            self.report({"ERROR"}, f"{obj.name}: the morph control has no keyframes to follow")
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"{obj.name}: shape keys keyed from the morph control over frames {frames[0]}-{frames[1]}")
+        return {"FINISHED"}
+
+
+CLASSES = (MESHMORPH_OT_bake, MESHMORPH_OT_stage_previews, MESHMORPH_OT_update_export_keys)
 
 register, unregister = bpy.utils.register_classes_factory(CLASSES)

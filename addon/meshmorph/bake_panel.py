@@ -36,6 +36,7 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
             layout.prop(obj, bake_result.CONTROL_PATH, text="Morph", slider=True)
+            layout.operator(bake_operators.MESHMORPH_OT_update_export_keys.bl_idname, icon="KEY_HLT")
 
 
 def register():

@@ -18,7 +18,7 @@ Why both drivers and an action on the same values:
   each frame, from the control's own fcurve.
 - A driver overrides the fcurve of its property, so in Blender the drivers play and the action is what
   the exporter reads; at the bake's frames the two agree. Retiming the "morph" control changes playback
-  in Blender but not the exported action: bake again (or re-key) before exporting.
+  in Blender but not the action: the Bake panel's "Update Export Keys" (rekey()) samples it again.
 """
 
 import numpy as np
@@ -79,10 +79,15 @@ def _fcurves(id_data):
     return animation.action.fcurves if animation is not None and animation.action is not None else ()
 
 
+def control_fcurve(obj):
+    return next((fc for fc in _fcurves(obj) if fc.data_path == f'["{CONTROL}"]'), None)
+
+
 def key_action(obj, blocks, frame_start, frame_end):
-    """Keys each block's value at every frame of the bake to the weight its driver gives there, read
-    from the control's fcurve on obj. Must run before drive(): a driven property takes no keyframes."""
-    control = next((fc for fc in _fcurves(obj) if fc.data_path == f'["{CONTROL}"]'), None)
+    """Keys each block's value at every frame from frame_start to frame_end to the weight its driver
+    gives there, read from the control's fcurve on obj (keyframe_insert keys the value set here even
+    where a driver overrides it)."""
+    control = control_fcurve(obj)
     frames = np.arange(frame_start, frame_end + 1)
     morph = [control.evaluate(float(f)) if control is not None else obj[CONTROL] for f in frames]
     values = weights(morph, len(blocks) - 1)
@@ -113,3 +118,19 @@ def drive(obj, blocks):
         driver.expression = expression(index, in_betweens)
         # Blender runs simple expressions without Python; anything else needs auto-run on the farm.
         assert driver.is_simple_expression, driver.expression
+
+
+def rekey(obj):
+    """Samples the shape-key action again from the control's fcurve, over its keyed frames (whole
+    frames), after the control was retimed; returns that (start, end), or None when the control has
+    no keys. The key blocks are the bake's: Basis, the in-betweens, Target."""
+    control = control_fcurve(obj)
+    if control is None or not control.keyframe_points:
+        return None
+    low, high = control.range()
+    start, end = int(np.floor(low)), int(np.ceil(high))
+    key = obj.data.shape_keys
+    for fcurve in [fc for fc in _fcurves(key) if fc.data_path.startswith("key_blocks[")]:
+        key.animation_data.action.fcurves.remove(fcurve)
+    key_action(obj, list(key.key_blocks)[1:], start, end)
+    return start, end
