@@ -179,7 +179,8 @@ def test_arap_chain_on_a_turning_mushroom():
     half, _ = check_chain_plays_the_interpolators_path(obj, result)
     check_drivers_and_action(obj, 5, 1, 25)
     faces, source = result["faces"], result["source"]
-    arap, linear = mean_edge_change(faces, source, half), mean_edge_change(faces, source, 0.5 * (source + result["target"]))
+    linear_half = 0.5 * (source + result["target"])
+    arap, linear = mean_edge_change(faces, source, half), mean_edge_change(faces, source, linear_half)
     print(f"  mean edge-length change at 0.5: ARAP chain {arap:.4f}, linear {linear:.4f}")
     assert arap < 0.5 * linear, (arap, linear)
 

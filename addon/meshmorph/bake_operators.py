@@ -173,7 +173,8 @@ class MESHMORPH_OT_update_export_keys(bpy.types.Operator):
         if frames is None:
             self.report({"ERROR"}, f"{obj.name}: the morph control has no keyframes to follow")
             return {"CANCELLED"}
-        self.report({"INFO"}, f"{obj.name}: shape keys keyed from the morph control over frames {frames[0]}-{frames[1]}")
+        self.report({"INFO"}, f"{obj.name}: shape keys keyed from the morph control over frames "
+                              f"{frames[0]}-{frames[1]}")
         return {"FINISHED"}
 
 

@@ -31,7 +31,8 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         row = layout.row(align=True)
         row.scale_y = 1.4
         row.enabled = not bake.is_running()
-        row.operator(bake_operators.MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA", text="Baking..." if bake.is_running() else None)
+        row.operator(bake_operators.MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA",
+                     text="Baking..." if bake.is_running() else None)
         layout.operator(bake_operators.MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
