@@ -27,6 +27,8 @@ class BakeCancelled(BakeError):
 
 
 def _load_api():
+    """The native module, imported on first use (the add-on's one way), so that registering is cheap and
+    a missing build gives a report instead of a failed register."""
     try:
         from . import api
     except ImportError as error:

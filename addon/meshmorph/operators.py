@@ -2,16 +2,7 @@
 
 import bpy
 
-
-def _load_api():
-    """The native module is imported on first use, so that registering is cheap and a missing build
-    gives a report instead of a failed register."""
-    try:
-        from . import api
-    except ImportError as error:
-        raise RuntimeError(f"meshmorph's compiled module is missing or does not load ({error}); "
-                           "build it with the README's commands") from error
-    return api
+from .bake import BakeError, _load_api
 
 
 class MESHMORPH_OT_check_mesh(bpy.types.Operator):
@@ -34,7 +25,7 @@ class MESHMORPH_OT_check_mesh(bpy.types.Operator):
             api = _load_api()
             vertices, faces, notes = mesh_arrays(obj)
             report = api.info(vertices, faces)
-        except (RuntimeError, ValueError) as error:  # api.Error derives from RuntimeError
+        except (BakeError, RuntimeError, ValueError) as error:  # api.Error derives from RuntimeError
             self.report({"ERROR"}, f"{obj.name}: {error}")
             return {"CANCELLED"}
         if report["topology"] == "unsupported":
