@@ -48,6 +48,7 @@ add_library(meshmorph_core STATIC
   src/correspond/common_triangulation.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
+  src/morph/transfer_corners.cpp
   src/warp/laplacian_warp.cpp
   src/measure/fidelity.cpp
   src/measure/fidelity_json.cpp

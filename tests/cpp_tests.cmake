@@ -20,6 +20,7 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/pseudo_metamesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/surface_distance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/morph_disk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/transfer_corners.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/correspond/common_triangulation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity_json.cpp

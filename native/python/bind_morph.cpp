@@ -7,11 +7,39 @@
 #include "bindings.h"
 #include "meshmorph/error.h"
 #include "meshmorph/morph/morph.h"
+#include "meshmorph/morph/transfer_corners.h"
 #include "progress.h"
 
 namespace py = pybind11;
 
 namespace meshmorph::python {
+namespace {
+
+// Surface points as numpy arrays: {"face": (N,) int32, "bary": (N, 3) float64}.
+py::dict points_to_python(const std::vector<SurfacePoint>& points) {
+  py::array_t<int> face(static_cast<py::ssize_t>(points.size()));
+  py::array_t<double> bary({static_cast<py::ssize_t>(points.size()), py::ssize_t{3}});
+  auto f = face.mutable_unchecked<1>();
+  auto b = bary.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const auto k = static_cast<py::ssize_t>(i);
+    f(k) = points[i].face;
+    for (py::ssize_t j = 0; j < 3; ++j) b(k, j) = points[i].bary[j];
+  }
+  py::dict out;
+  out["face"] = std::move(face);
+  out["bary"] = std::move(bary);
+  return out;
+}
+
+std::vector<SurfacePoint> points_from_python(const Eigen::Ref<const Eigen::VectorXi>& face, const VerticesRef& bary) {
+  if (face.size() != bary.rows()) throw std::invalid_argument("face and bary must have one row per point");
+  std::vector<SurfacePoint> out(static_cast<std::size_t>(face.size()));
+  for (Eigen::Index i = 0; i < face.size(); ++i) out[static_cast<std::size_t>(i)] = {face[i], bary.row(i).transpose()};
+  return out;
+}
+
+}  // namespace
 
 void bind_morph(py::module_& m) {
   m.def(
@@ -44,6 +72,8 @@ void bind_morph(py::module_& m) {
         out["faces"] = std::move(result.F);
         out["source"] = std::move(result.source);
         out["target"] = std::move(result.target);
+        out["on_source"] = points_to_python(result.on_source);
+        out["on_target"] = points_to_python(result.on_target);
         out["report"] = to_python(result.report);
         if (stages) {
           py::dict kept;
@@ -64,6 +94,27 @@ void bind_morph(py::module_& m) {
       py::arg("progress") = py::none(), py::arg("method") = to_string(MorphOptions{}.method),
       py::arg("tolerance_percent") = CommonTriangulationOptions{}.tolerance_percent,
       "The whole morph: metamesh faces, positions at t = 0 and t = 1 (each input's coordinates), report.");
+
+  m.def(
+      "transfer_corners",
+      [](const VerticesRef& V, const FacesRef& F, const CornerValuesRef& A, const FacesRef& M,
+         const Eigen::Ref<const Eigen::VectorXi>& face, const VerticesRef& bary, double tolerance) {
+        const std::vector<SurfacePoint> on = points_from_python(face, bary);
+        CornerTransfer t;
+        {
+          py::gil_scoped_release release;
+          t = transfer_corners(V, F, A, M, on, tolerance);
+        }
+        py::dict out;
+        out["values"] = std::move(t.values);
+        out["reference_face"] = py::array_t<int>(py::cast(t.reference_face));
+        out["charts"] = t.charts;
+        out["straddling_faces"] = t.straddling_faces;
+        return out;
+      },
+      py::arg("V"), py::arg("F"), py::arg("A"), py::arg("M"), py::arg("face"), py::arg("bary"),
+      py::arg("tolerance") = 1e-6,
+      "Per-corner values of an input carried onto the metamesh faces M, one chart per metamesh face.");
 }
 
 }  // namespace meshmorph::python

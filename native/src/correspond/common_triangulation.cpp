@@ -116,6 +116,8 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
     result.F.row(static_cast<Eigen::Index>(f)) << T.faces[f][0], T.faces[f][1], T.faces[f][2];
   result.source = rows_of(on_source.x);
   result.target = rows_of(on_target.x);
+  result.on_source = std::move(on_source.on);
+  result.on_target = std::move(on_target.on);
   // The landmarks land exactly on the feature vertices at both ends.
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     result.source.row(landmarks[k].vertex) = Vs.row(pairs[k].source);

@@ -4,6 +4,7 @@
 #include <future>
 
 #include "detail/linear_subdivision.h"
+#include "detail/plane_barycentric.h"
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
 #include "meshmorph/morph/check_pairs.h"
@@ -30,6 +31,36 @@ void keep_stages(const std::string& side, const VerticesRef& V, const FacesRef& 
   }
   stages.push_back({side + "_map", {map.P, MatrixX3i(F)}, {}});
   if (aligned) stages.push_back({side + "_aligned", {*aligned, MatrixX3i(F)}, {}});
+}
+
+// Surface points on a mesh subdivided `levels` times by subdivide_linear, carried to the faces it was
+// made from: sub-face 4 f + k of face f has the corners below, as barycentric coordinates in f.
+void to_unsubdivided(std::vector<SurfacePoint>& points, int levels) {
+  static const double kCorners[4][3][3] = {{{1, 0, 0}, {.5, .5, 0}, {.5, 0, .5}},
+                                           {{0, 1, 0}, {0, .5, .5}, {.5, .5, 0}},
+                                           {{0, 0, 1}, {.5, 0, .5}, {0, .5, .5}},
+                                           {{.5, .5, 0}, {0, .5, .5}, {.5, 0, .5}}};
+  for (SurfacePoint& p : points)
+    for (int level = 0; level < levels; ++level) {
+      const int k = p.face % 4;
+      Eigen::Vector3d parent = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c)
+        parent += p.bary[c] * Eigen::Vector3d(kCorners[k][c][0], kCorners[k][c][1], kCorners[k][c][2]);
+      p.face /= 4;
+      p.bary = parent;
+    }
+}
+
+// Each point's closest point on the surface (V, F), as a face and barycentric coordinates in it.
+std::vector<SurfacePoint> closest_points(const MatrixX3d& P, const VerticesRef& V, const FacesRef& F) {
+  const SurfaceDistanceField field(V, F);
+  std::vector<SurfacePoint> out(static_cast<std::size_t>(P.rows()));
+  for (Eigen::Index i = 0; i < P.rows(); ++i) {
+    const ClosestPoint c = field.closest(P.row(i).transpose());
+    const Eigen::Vector3d a = V.row(F(c.face, 0)), b = V.row(F(c.face, 1)), d = V.row(F(c.face, 2));
+    out[static_cast<std::size_t>(i)] = {c.face, detail::plane_barycentric(a, b, d, c.point)};
+  }
+  return out;
 }
 
 }  // namespace
@@ -83,6 +114,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     MorphResult finer_result = morph(s.V, s.F, tt.V, tt.F, pairs, options);
     finer_result.report["subdivided"] = {{"source_levels", source_levels}, {"target_levels", target_levels}};
     finer_result.report["input"] = r["input"];
+    to_unsubdivided(finer_result.on_source, source_levels);
+    to_unsubdivided(finer_result.on_target, target_levels);
     return finer_result;
   }
 
@@ -133,6 +166,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                         "); the thesis method (--method thesis) may morph these inputs");
     }
     result.F = std::move(T.F);
+    result.on_source = std::move(T.on_source);
+    result.on_target = std::move(T.on_target);
     source_shape = std::move(T.source);
     target_shape = std::move(T.target);
   } else {
@@ -161,6 +196,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                      {"red_splits", mm.red_splits}, {"green_splits", mm.green_splits},
                      {"blue_splits", mm.blue_splits}};
     result.F = std::move(mm.F);
+    result.on_source = std::move(mm.on_source);
+    result.on_target = closest_points(mm.target, Vt, Ft);
     source_shape = std::move(mm.source);
     target_shape = std::move(mm.target);
   }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "meshmorph/metamesh/locate_points.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
 
@@ -68,6 +69,7 @@ struct CommonTriangulation {
   MatrixX3d target;         // on the target surface (t = 1)
   MatrixX3d source_domain;  // T in the source's domain (unit sphere or disk)
   MatrixX3d target_domain;  // T in the target's domain
+  std::vector<SurfacePoint> on_source, on_target;  // where each vertex was lifted onto each input (faces Fs, Ft)
   CommonTriangulationReport report;
 };
 

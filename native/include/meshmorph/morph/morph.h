@@ -56,6 +56,12 @@ struct MorphResult {
   MatrixX3i F;
   MatrixX3d source;
   MatrixX3d target;
+  // Where each metamesh vertex lies on each input: a face of the faces given to morph() (Fs, Ft) and
+  // barycentric coordinates in it, for carrying per-corner attributes (transfer_corners.h). kCommon:
+  // the lift's own points (through the subdivided inputs, mapped back to the faces given); kThesis: the
+  // source's from the source map's lookup, the target's the closest point to `target` on the target
+  // surface (it lies on it: the metamesh is made by splitting target faces).
+  std::vector<SurfacePoint> on_source, on_target;
   nlohmann::json report;  // counts, seconds per stage, map flips and distortion, warp figures, landmark gap
   std::vector<MorphStage> stages;  // with MorphOptions::keep_stages
 
