@@ -203,7 +203,9 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
     pairs: the pairs JSON's list, or (source, target[, name]) tuples. progress(fraction, stage) is
     called between stages; returning False cancels (CancelledError). The GIL is released meanwhile.
     Returns {'faces': (M, 3), 'source': (N, 3) at t = 0 in the source's coordinates, 'target': (N, 3)
-    at t = 1 in the target's, 'report': dict}; the shape at t is (1 - t) * source + t * target.
+    at t = 1 in the target's, 'on_source', 'on_target': where each vertex lies on each input as
+    {'face': (N,) int32 into the faces given, 'bary': (N, 3)} (for transfer_corners), 'report': dict};
+    the shape at t is (1 - t) * source + t * target.
     max_error_percent: the metamesh's tolerance to the source at t = 0, in % of its diagonal (0: the
     thesis's construction alone). With stages=True the result also has 'stages': {name: {'vertices',
     'faces'[, 'original_index']}} for 'source_simplified' (sphere only; original_index: the input
@@ -221,6 +223,33 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
                          as_vertices(target_vertices, "target_vertices"), as_faces(target_faces, "target_faces"),
                          as_pairs(pairs), basis, float(support_radius), int(steps), float(max_error_percent),
                          bool(stages), progress, method, float(tolerance_percent))
+
+
+def transfer_corners(vertices, faces, values, metamesh_faces, on, tolerance: float = 1e-6) -> dict:
+    """Carries an input's per-corner attribute onto the metamesh (morph()'s 'faces' and 'on_source' or
+    'on_target').
+
+    values: (3 M_in, k) or (M_in, 3, k), row 3 f + j for corner j of input face f (UVs: k = 2, colours:
+    k = 4). Returns {'values': (3 M, k) per metamesh corner, 'reference_face': (M,) the input face whose
+    chart each metamesh face's corners are in, 'charts': how many charts the input has (faces joined
+    where the values agree within tolerance), 'straddling_faces': metamesh faces over a chart's edge}.
+    A metamesh face over a UV seam takes all three corners from one chart, never one stretched across
+    the atlas.
+    """
+    faces = as_faces(faces)
+    array = np.asarray(values, dtype=np.float64)
+    if array.ndim == 3:
+        array = array.reshape(-1, array.shape[2])
+    if array.ndim != 2 or array.shape[0] != 3 * len(faces) or array.shape[1] < 1:
+        raise ValueError(f"values must be (3 * {len(faces)}, k) per face corner, not shape {np.shape(values)}")
+    if not np.isfinite(array).all():
+        raise ValueError("values must be finite")
+    face = np.ascontiguousarray(np.asarray(on["face"]), dtype=np.int32)
+    bary = as_vertices(on["bary"], "on['bary']")
+    if face.ndim != 1 or len(face) != len(bary):
+        raise ValueError(f"on['face'] must be one index per point ({len(bary)}), not shape {face.shape}")
+    return _native.transfer_corners(as_vertices(vertices), faces, np.ascontiguousarray(array),
+                                    as_faces(metamesh_faces, "metamesh_faces"), face, bary, float(tolerance))
 
 
 INTERPOLATION_METHODS = ("arap", "linear")
