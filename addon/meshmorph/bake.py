@@ -51,12 +51,14 @@ class BakeJob:
     messages: list = field(default_factory=list)  # (level, text) for self.report
     method: str = "thesis"  # api.morph's method
     tolerance_percent: float = 0.25
+    surfaces: dict = field(default_factory=dict)  # 'source', 'target': surface_data.Surface
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
-    """(vertices in object space, triangles, matrix_world) of obj, with modifiers applied when they
-    keep the vertex indices the pairs refer to."""
+    """(vertices in object space, triangles, matrix_world, surface_data.Surface) of obj, with modifiers
+    applied when they keep the vertex indices the pairs refer to."""
     from .mesh_data import mesh_arrays
+    from .surface_data import read_surface
 
     if use_modifiers and any(modifier.show_viewport for modifier in obj.modifiers):
         depsgraph = context.evaluated_depsgraph_get()
@@ -67,7 +69,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
                 vertices, faces, notes = mesh_arrays(types.SimpleNamespace(data=mesh))
                 messages.append(("INFO", f"{obj.name}: morphing the mesh with its modifiers applied"))
                 messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-                return vertices, faces, evaluated.matrix_world.copy()
+                return vertices, faces, evaluated.matrix_world.copy(), read_surface(obj, mesh)
             messages.append(("WARNING", f"{obj.name}: modifiers change the vertex count ({len(obj.data.vertices)} "
                                         f"to {len(mesh.vertices)}), so the pairs would not match; morphing the "
                                         "mesh without modifiers"))
@@ -75,7 +77,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
             evaluated.to_mesh_clear()
     vertices, faces, notes = mesh_arrays(obj)
     messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-    return vertices, faces, obj.matrix_world.copy()
+    return vertices, faces, obj.matrix_world.copy(), read_surface(obj, obj.data)
 
 
 def _world(vertices, matrix):
@@ -120,8 +122,8 @@ def prepare(context, check_frames=True):
     validate_pairs(source, target, pairs)
 
     messages = []
-    Vs, Fs, Ms = _mesh_arrays(source, context, settings.use_modifiers, messages)
-    Vt, Ft, Mt = _mesh_arrays(target, context, settings.use_modifiers, messages)
+    Vs, Fs, Ms, source_surface = _mesh_arrays(source, context, settings.use_modifiers, messages)
+    Vt, Ft, Mt, target_surface = _mesh_arrays(target, context, settings.use_modifiers, messages)
     if settings.space == "WORLD":
         from mathutils import Matrix
 
@@ -129,7 +131,8 @@ def prepare(context, check_frames=True):
     else:
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
-                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance)
+                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
+                   {"source": source_surface, "target": target_surface})
 
 
 def _named(message, job):
@@ -142,10 +145,15 @@ def _named(message, job):
 
 def run(job, progress=None):
     """The library call; no Blender data is touched, so it may run on another thread."""
+    from . import carry
+
     api = _load_api()
     try:
-        return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        result = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
+                           progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        inputs = {"source": (job.source_vertices, job.source_faces), "target": (job.target_vertices, job.target_faces)}
+        result["carried"] = carry.carry(api, inputs, job.surfaces, result)  # UVs, colours, materials, shading
+        return result
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
@@ -160,6 +168,13 @@ def finish(context, job, result):
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
                                    job.matrix, job.frame_start, job.frame_end)
+    if "carried" in result:
+        from .surface_data import apply_to_result
+
+        what, lines = apply_to_result(obj, job.surfaces, result["carried"],
+                                      {"source": job.source_name, "target": job.target_name})
+        result["report"]["carried"] = what
+        job.messages.extend(lines)
     metamesh = result["report"]["metamesh"]
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
                                  f"{result['report']['seconds']['total']:.1f} s"))

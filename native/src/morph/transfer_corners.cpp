@@ -125,17 +125,27 @@ class Transfer {
     return found;
   }
 
-  // Point p (on face `at`) in the values of face r's chart: its own face's where that continues r,
-  // else the affine extension of the nearest face that does.
-  Eigen::RowVectorXd in_chart(const SurfacePoint& at, const Vec3& p, const std::vector<int>& chart) const {
-    if (std::find(chart.begin(), chart.end(), at.face) != chart.end()) return value(at.face, at.bary);
+  // Point p (on face `at`) in the values of face r's chart: its own face's where that continues r, else
+  // the affine extension of the nearest face that does. A face the walk did not reach still gives its
+  // own value when that lies within half the walked faces' largest edge of values from the extension:
+  // no seam parts them, only curvature (a seam jumps to another part of the atlas).
+  Eigen::RowVectorXd in_chart(const SurfacePoint& at, const Vec3& p, const std::vector<int>& chart,
+                              bool& extended) const {
+    extended = false;
+    const Eigen::RowVectorXd own = value(at.face, at.bary);
+    if (std::find(chart.begin(), chart.end(), at.face) != chart.end()) return own;
     int best = chart.front();
-    double least = std::numeric_limits<double>::infinity();
+    double least = std::numeric_limits<double>::infinity(), scale = 0;
     for (int f : chart) {
       const double d = distance(f, p);
       if (d < least) least = d, best = f;
+      for (int j = 0; j < 3; ++j) scale = std::max(scale, (A_.row(3 * f + j) - A_.row(3 * f + (j + 1) % 3)).cwiseAbs().maxCoeff());
     }
-    return value(best, detail::plane_barycentric(corner(best, 0), corner(best, 1), corner(best, 2), p));
+    const Eigen::RowVectorXd extension =
+        value(best, detail::plane_barycentric(corner(best, 0), corner(best, 1), corner(best, 2), p));
+    if ((own - extension).cwiseAbs().maxCoeff() <= 0.5 * scale) return own;
+    extended = true;
+    return extension;
   }
 
  private:
@@ -179,8 +189,9 @@ CornerTransfer transfer_corners(const VerticesRef& V, const FacesRef& F, const C
     const std::vector<int> chart = transfer.continuing(r);
     bool straddles = false;
     for (int j = 0; j < 3; ++j) {
-      straddles = straddles || std::find(chart.begin(), chart.end(), at[j].face) == chart.end();
-      out.values.row(3 * m + j) = transfer.in_chart(at[j], p[j], chart);
+      bool extended = false;
+      out.values.row(3 * m + j) = transfer.in_chart(at[j], p[j], chart, extended);
+      straddles = straddles || extended;
     }
     out.straddling_faces += straddles;
   }

@@ -17,8 +17,8 @@ struct CornerTransfer {
   CornerValues values;              // 3 #M by k: the metamesh's corners, row 3 m + j for corner j of face m
   std::vector<int> reference_face;  // per metamesh face, the input face whose chart all its corners are in
   int charts = 0;                   // of the input: faces joined across edges where the values agree
-  // metamesh faces with a corner on an input face that does not continue the reference face's values
-  // (over a seam, or too far away to tell), so expressed by the affine extension of a face that does
+  // metamesh faces with a corner over a seam from the reference face, so expressed by the affine
+  // extension of a face on the reference face's side
   std::size_t straddling_faces = 0;
 };
 
@@ -28,7 +28,8 @@ struct CornerTransfer {
 // differ. Each metamesh face gets a reference input face, the one its corners and centre lie closest
 // to, and all three corners are expressed in that face's chart, walked locally (two steps across
 // edges that are no seam, so a seam inside one UV island counts too): a corner on a face reached takes
-// that face's interpolated value, any other the affine extension of the nearest face reached. So a
+// that face's interpolated value, any other the affine extension of the nearest face reached, unless
+// its own face's value is within half an input edge's span of that (curvature, not a seam). So a
 // metamesh face across a seam keeps a triangle of one chart instead of one stretched across the atlas.
 // @param[in] V, F   the input mesh (the faces given to morph())
 // @param[in] A      3 #F by k values per input corner
