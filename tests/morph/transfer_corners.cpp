@@ -138,7 +138,7 @@ TEST(TransferCorners, CubeToSphereMorphKeepsEveryFaceInOneChart) {
     const double margin = 0.25;
     const std::size_t off = faces_off_chart(c, t.values, t.reference_face, margin);
     const std::size_t naive_off = faces_off_chart(c, smeared, own, margin);
-    std::printf("%s: %td faces, %zu with a corner outside the reference face's walk; off their chart by > %.2f square: %zu (naive: %zu)\n",
+    std::printf("%s: %td faces, %zu with a corner over a seam; off their chart by > %.2f square: %zu (naive: %zu)\n",
                 to_string(method), r.F.rows(), t.straddling_faces, margin, off, naive_off);
     EXPECT_GT(t.straddling_faces, 0u);
     EXPECT_EQ(off, 0u);
@@ -188,7 +188,7 @@ TEST(TransferCorners, IdentityMorphOfASeamedSphereReproducesItsUvs) {
       }
       widest = std::max(widest, hi - lo);
     }
-    std::printf("identity morph, %s: %td faces, %zu with a corner outside the walk; worst u error %.4f, widest u span %.4f\n",
+    std::printf("identity morph, %s: %td faces, %zu with a corner over the seam; worst u error %.4f, widest u span %.4f\n",
                 on == &r.on_source ? "source" : "target", r.F.rows(), t.straddling_faces, worst, widest);
     EXPECT_LT(worst, 0.02);   // flat faces of a level-3 icosphere interpolate longitude to about this
     EXPECT_LT(widest, 0.1);   // a face across the seam would span almost 1
