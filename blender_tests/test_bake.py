@@ -116,7 +116,7 @@ def test_bake_cow_into_triceratops():
     assert np.allclose(coordinates(keys["Target"]), result["target"], atol=1e-5)
     assert np.allclose(coordinates(obj.data), result["source"], atol=1e-5)
     assert obj.meshmorph.made_from_source == cow and obj.meshmorph.made_from_target == triceratops
-    assert len(obj.data.materials) == 0 and all(p.use_smooth for p in obj.data.polygons)
+    assert len(obj.data.materials) == 0 and not any(p.use_smooth for p in obj.data.polygons)  # flat like the inputs
     assert obj.users_collection[0] == cow.users_collection[0]
     scene = bpy.context.scene
     for frame, expected in ((1, 0.0), (31, 0.5), (61, 1.0), (0, 0.0), (90, 1.0)):

@@ -167,7 +167,8 @@ def test_textured_morph_renders_like_its_inputs_at_both_ends():
     carried = result["report"]["carried"]
     assert carried["uv_maps"] == ["Source UV UVMap", "Target UV UVMap"], carried
     assert len(obj.data.materials) == 1 and carried["materials"] == ["checker to grid morph"], carried
-    assert any("carried UV maps Source UV UVMap, Target UV UVMap" in text for _, text in job.messages), job.messages
+    assert "carried UV maps Source UV UVMap, Target UV UVMap; materials checker to grid morph" in job.messages[-1][1], \
+        job.messages
     # The inputs are flat shaded, and so is the result.
     smooth = np.empty(len(obj.data.polygons), dtype=bool)
     obj.data.polygons.foreach_get("use_smooth", smooth)
@@ -232,9 +233,8 @@ def test_inputs_without_uvs_or_materials_give_none():
     obj, job, result = bake.bake(bpy.context)
     assert len(obj.data.uv_layers) == 0 and len(obj.data.materials) == 0
     assert result["report"]["carried"]["uv_maps"] == [] and result["report"]["carried"]["materials"] == []
-    for name in (sphere.name, cube.name):
-        assert any(text == f"{name}: no UV maps, colours or materials to carry" for _, text in job.messages), \
-            job.messages
+    assert job.messages[-1][1].endswith(f"({sphere.name} and {cube.name}: no UV maps, colours or materials)"), \
+        job.messages
 
 
 def test_colour_attributes_are_carried_per_side():
@@ -253,7 +253,7 @@ def test_colour_attributes_are_carried_per_side():
     # Red follows the height of each corner at t = 0 (linear in z, so exact up to float32).
     z = result["source"][result["faces"].ravel(), 2]
     error = np.abs(values[:, 0] - (z + 1) / 2)
-    print("colour error", error.max(), np.percentile(error, 99), np.argmax(error))
+    print(f"materials: colour carried with largest error {error.max():.1e}")
     assert error.max() < 1e-3
 
 

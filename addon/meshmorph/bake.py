@@ -168,16 +168,16 @@ def finish(context, job, result):
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
                                    job.matrix, job.frame_start, job.frame_end)
+    carried = ""
     if "carried" in result:
         from .surface_data import apply_to_result
 
-        what, lines = apply_to_result(obj, job.surfaces, result["carried"],
-                                      {"source": job.source_name, "target": job.target_name})
-        result["report"]["carried"] = what
-        job.messages.extend(lines)
+        result["report"]["carried"], carried, warnings = apply_to_result(
+            obj, job.surfaces, result["carried"], {"source": job.source_name, "target": job.target_name})
+        job.messages.extend(warnings)
     metamesh = result["report"]["metamesh"]
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
-                                 f"{result['report']['seconds']['total']:.1f} s"))
+                                 f"{result['report']['seconds']['total']:.1f} s" + (f"; {carried}" if carried else "")))
     return obj
 
 

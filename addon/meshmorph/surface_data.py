@@ -92,7 +92,8 @@ def set_faces(mesh, material_index, smooth):
 
 def apply_to_result(obj, surfaces, carried, names):
     """Writes carry.Carried onto the result object obj: UV maps, colours, materials, shading.
-    names: {'source': object name, 'target': ...}. Returns (what was carried as a dict, report lines)."""
+    names: {'source': object name, 'target': ...}. Returns (what was carried as a dict, a summary for the
+    bake's report line, warnings as (level, text))."""
     from . import materials
 
     mesh = obj.data
@@ -113,19 +114,18 @@ def apply_to_result(obj, surfaces, carried, names):
     flat = int(np.count_nonzero(~carried.smooth)) if carried.smooth is not None else 0
     what = {"uv_maps": uv_made, "uv_maps_dropped": uv_dropped, "colours": colours_made, "materials": made,
             "flat_faces": flat, "straddling_faces": dict(carried.straddling)}
-    lines = []
-    for side in ("source", "target"):
-        surface = surfaces.get(side)
-        if surface is not None and not surface.uv_maps and not surface.colours and not any(surface.materials):
-            lines.append(("INFO", f"{names[side]}: no UV maps, colours or materials to carry"))
-    carried_text = "; ".join(part for part in (
-        f"UV maps {', '.join(uv_made)}" if uv_made else "",
-        f"colours {', '.join(colours_made)}" if colours_made else "",
-        f"materials {', '.join(made)} (cross-fading by morph)" if made else "",
-        f"{flat} flat-shaded faces" if flat else "") if part)
-    if carried_text:
-        lines.append(("INFO", f"{obj.name}: carried {carried_text}"))
+    empty = [names[side] for side in ("source", "target")
+             if surfaces.get(side) is not None and not surfaces[side].uv_maps and not surfaces[side].colours
+             and not any(surfaces[side].materials)]
+    parts = [f"UV maps {', '.join(uv_made)}" if uv_made else "",
+             f"colours {', '.join(colours_made)}" if colours_made else "",
+             f"materials {', '.join(made)} (cross-fading by morph)" if made else "",
+             f"{flat} flat-shaded faces" if flat else ""]
+    summary = "carried " + "; ".join(part for part in parts if part) if any(parts) else "carried nothing"
+    if empty:
+        summary += f" ({' and '.join(empty)}: no UV maps, colours or materials)"
+    warnings = []
     if uv_dropped:
-        lines.append(("WARNING", f"{obj.name}: Blender allows {MAX_UV_MAPS} UV maps; not carried: "
-                                 f"{', '.join(uv_dropped)}"))
-    return what, lines
+        warnings.append(("WARNING", f"{obj.name}: Blender allows {MAX_UV_MAPS} UV maps; not carried: "
+                                    f"{', '.join(uv_dropped)}"))
+    return what, summary, warnings
