@@ -25,11 +25,12 @@ import meshmorph  # noqa: E402
 from meshmorph import bake, materials  # noqa: E402
 
 RESOLUTION = 160
-# Mean absolute RGB difference (0-1 scale) over the covered pixels. Measured: about 0.01-0.03 between
-# the result and its input (the metamesh is within 0.45 % of each input, so silhouettes and checker
-# edges move by about a pixel, and a metamesh edge interpolates the UVs linearly across input faces);
-# a render without the UV maps (the texture's colour at one point) is 0.2 or more away. 0.06 lies
-# between with room on both sides.
+# Mean absolute RGB difference (0-1 scale, premultiplied by alpha) over the covered pixels. Measured
+# in Blender 3.4 and 4.3: 0.009-0.017 at t = 0 (the metamesh is within 0.45 % of the source, so
+# silhouette and checker edges move by about a pixel, and a metamesh edge interpolates the UVs
+# linearly across input faces) and 0.000-0.002 at t = 1 (the thesis metamesh splits the target's own
+# faces); the same renders without the UV maps (the texture's colour at one point) are 0.32-0.36 away.
+# 0.06 is more than three times the worst match and less than a fifth of the control.
 MAX_MEAN_DIFFERENCE = 0.06
 
 
@@ -161,7 +162,18 @@ def uv_stretch(uv, positions, faces):
 
 
 def test_textured_morph_renders_like_its_inputs_at_both_ends():
+    check_textured_bake("THESIS")
+
+
+def test_textured_morph_by_the_common_method_too():
+    # Both inputs have fewer than 500 vertices, so the common method subdivides them first: the
+    # located points come back through the subdivision.
+    check_textured_bake("COMMON")
+
+
+def check_textured_bake(method):
     sphere, cube = sphere_and_cube()
+    bpy.context.scene.meshmorph.method = method
     obj, job, result = bake.bake(bpy.context)
     print("\n".join(text for _, text in job.messages))
     carried = result["report"]["carried"]
@@ -193,19 +205,20 @@ def test_textured_morph_renders_like_its_inputs_at_both_ends():
         show_side(obj, side)
         baked = render(obj)
         figures[side] = mean_difference(reference, baked)
-        if side == "source":  # the negative control: the same render without the UV maps
-            bare = obj.copy()
-            bare.data = obj.data.copy()
-            scene.collection.objects.link(bare)
-            while bare.data.uv_layers:
-                bare.data.uv_layers.remove(bare.data.uv_layers[0])
-            figures["source without UVs"] = mean_difference(reference, render(bare))
+        # The negative control: the same render without the UV maps.
+        bare = obj.copy()
+        bare.data = obj.data.copy()
+        scene.collection.objects.link(bare)
+        while bare.data.uv_layers:
+            bare.data.uv_layers.remove(bare.data.uv_layers[0])
+        figures[f"{side} without UVs"] = mean_difference(reference, render(bare))
+        bpy.data.objects.remove(bare)
     for name, (difference, pixels) in figures.items():
-        print(f"materials: {name}: mean absolute difference {difference:.4f} over {pixels} pixels "
-              f"(threshold {MAX_MEAN_DIFFERENCE})")
-    assert figures["source"][0] < MAX_MEAN_DIFFERENCE, figures
-    assert figures["target"][0] < MAX_MEAN_DIFFERENCE, figures
-    assert figures["source without UVs"][0] > MAX_MEAN_DIFFERENCE, figures
+        print(f"materials ({method.lower()}): {name}: mean absolute difference {difference:.5f} over {pixels} "
+              f"pixels (threshold {MAX_MEAN_DIFFERENCE})")
+    for side in ("source", "target"):
+        assert figures[side][0] < MAX_MEAN_DIFFERENCE, figures
+        assert figures[f"{side} without UVs"][0] > MAX_MEAN_DIFFERENCE, figures
 
     # No face across a UV seam: UV edge per 3D edge within twice the input's largest.
     faces = result["faces"]
@@ -222,7 +235,7 @@ def test_textured_morph_renders_like_its_inputs_at_both_ends():
         corner_uv = surface.uv_maps[0].values.reshape(-1, 3, 2)[on["face"]]
         naive_uv = np.einsum("nk,nkd->nd", on["bary"], corner_uv)[faces.ravel()]
         naive = uv_stretch(naive_uv, shape, faces)
-        print(f"materials: {side}: {len(faces)} faces, largest UV stretch {stretch.max():.3f} (bound {bound:.3f}); "
+        print(f"materials ({method.lower()}): {side}: {len(faces)} faces, largest UV stretch {stretch.max():.3f} (bound {bound:.3f}); "
               f"naive transfer: {int((naive > bound).sum())} faces over it, largest {naive.max():.3f}")
         assert stretch.max() <= bound, (side, stretch.max(), bound)
         assert (naive > bound).sum() > 0  # the bound does catch smeared faces
