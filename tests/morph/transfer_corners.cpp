@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "meshmorph/error.h"
@@ -50,7 +50,8 @@ UvCube uv_cube(int n = 1) {
   std::vector<Eigen::RowVector2d> uvs;
   for (int s = 0; s < 6; ++s) {
     const Eigen::Vector3d o(sides[s][0][0], sides[s][0][1], sides[s][0][2]);
-    const Eigen::Vector3d a(sides[s][1][0], sides[s][1][1], sides[s][1][2]), b(sides[s][2][0], sides[s][2][1], sides[s][2][2]);
+    const Eigen::Vector3d a(sides[s][1][0], sides[s][1][1], sides[s][1][2]),
+        b(sides[s][2][0], sides[s][2][1], sides[s][2][2]);
     const auto corner = [&](int i, int j) {
       uvs.push_back({(s % 3 + double(i) / n) / 3.0, (s / 3 + double(j) / n) / 2.0});
       return vertex(o + 2.0 * (a * i + b * j) / n);
@@ -97,7 +98,8 @@ CornerValues naive(const FacesRef& F, const CornerValues& A, const FacesRef& M, 
   for (Eigen::Index m = 0; m < M.rows(); ++m)
     for (int j = 0; j < 3; ++j) {
       const SurfacePoint& p = on[static_cast<std::size_t>(M(m, j))];
-      out.row(3 * m + j) = p.bary[0] * A.row(3 * p.face) + p.bary[1] * A.row(3 * p.face + 1) + p.bary[2] * A.row(3 * p.face + 2);
+      out.row(3 * m + j) =
+          p.bary[0] * A.row(3 * p.face) + p.bary[1] * A.row(3 * p.face + 1) + p.bary[2] * A.row(3 * p.face + 2);
     }
   return out;
 }
@@ -107,7 +109,8 @@ TEST(TransferCorners, InputAsItsOwnMetameshGetsItsCornersBackAcrossSeams) {
   // Every vertex located in the last face around it: often a face of another side (another chart).
   std::vector<SurfacePoint> on(static_cast<std::size_t>(c.V.rows()));
   for (Eigen::Index f = 0; f < c.F.rows(); ++f)
-    for (int j = 0; j < 3; ++j) on[static_cast<std::size_t>(c.F(f, j))] = {static_cast<int>(f), Eigen::Vector3d::Unit(j)};
+    for (int j = 0; j < 3; ++j)
+      on[static_cast<std::size_t>(c.F(f, j))] = {static_cast<int>(f), Eigen::Vector3d::Unit(j)};
   const CornerTransfer t = transfer_corners(c.V, c.F, c.uv, c.F, on);
   EXPECT_EQ(t.charts, 6);
   EXPECT_EQ(c.V.rows(), 8);
@@ -133,7 +136,8 @@ TEST(TransferCorners, CubeToSphereMorphKeepsEveryFaceInOneChart) {
     const CornerTransfer t = transfer_corners(c.V, c.F, c.uv, r.F, r.on_source);
     const CornerValues smeared = naive(c.F, c.uv, r.F, r.on_source);
     std::vector<int> own(r.F.rows());  // the naive transfer's corner 0 face as its reference
-    for (Eigen::Index m = 0; m < r.F.rows(); ++m) own[static_cast<std::size_t>(m)] = r.on_source[static_cast<std::size_t>(r.F(m, 0))].face;
+    for (Eigen::Index m = 0; m < r.F.rows(); ++m)
+      own[static_cast<std::size_t>(m)] = r.on_source[static_cast<std::size_t>(r.F(m, 0))].face;
     // The margin: a corner over a seam extends its chart by at most one metamesh edge, far below a square.
     const double margin = 0.25;
     const std::size_t off = faces_off_chart(c, t.values, t.reference_face, margin);
@@ -188,10 +192,11 @@ TEST(TransferCorners, IdentityMorphOfASeamedSphereReproducesItsUvs) {
       }
       widest = std::max(widest, hi - lo);
     }
-    std::printf("identity morph, %s: %td faces, %zu with a corner over the seam; worst u error %.4f, widest u span %.4f\n",
-                on == &r.on_source ? "source" : "target", r.F.rows(), t.straddling_faces, worst, widest);
-    EXPECT_LT(worst, 0.02);   // flat faces of a level-3 icosphere interpolate longitude to about this
-    EXPECT_LT(widest, 0.1);   // a face across the seam would span almost 1
+    std::printf(
+        "identity morph, %s: %td faces, %zu with a corner over the seam; worst u error %.4f, widest u span %.4f\n",
+        on == &r.on_source ? "source" : "target", r.F.rows(), t.straddling_faces, worst, widest);
+    EXPECT_LT(worst, 0.02);             // flat faces of a level-3 icosphere interpolate longitude to about this
+    EXPECT_LT(widest, 0.1);             // a face across the seam would span almost 1
     EXPECT_GT(t.straddling_faces, 0u);  // and some do lie across it
   }
 }

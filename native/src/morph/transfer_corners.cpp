@@ -20,7 +20,8 @@ using Vec3 = Eigen::Vector3d;
 std::vector<int> charts_of(const FacesRef& F, const CornerValuesRef& A, double tolerance, int& count,
                            std::vector<int>& across) {
   const auto n = static_cast<std::size_t>(F.rows());
-  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edge_corners;  // edge -> (face, corner of its lower end)
+  std::map<std::pair<int, int>, std::vector<std::pair<int, int>>>
+      edge_corners;  // edge -> (face, corner of its lower end)
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (int j = 0; j < 3; ++j) {
       const int u = F(f, j), v = F(f, (j + 1) % 3);
@@ -68,7 +69,8 @@ class Transfer {
     around_.resize(first_.back());
     std::vector<int> next(first_.begin(), first_.end() - 1);
     for (Eigen::Index f = 0; f < F.rows(); ++f)
-      for (int j = 0; j < 3; ++j) around_[static_cast<std::size_t>(next[static_cast<std::size_t>(F(f, j))]++)] = static_cast<int>(f);
+      for (int j = 0; j < 3; ++j)
+        around_[static_cast<std::size_t>(next[static_cast<std::size_t>(F(f, j))]++)] = static_cast<int>(f);
   }
 
   Vec3 point(const SurfacePoint& p) const {
@@ -139,7 +141,8 @@ class Transfer {
     for (int f : chart) {
       const double d = distance(f, p);
       if (d < least) least = d, best = f;
-      for (int j = 0; j < 3; ++j) scale = std::max(scale, (A_.row(3 * f + j) - A_.row(3 * f + (j + 1) % 3)).cwiseAbs().maxCoeff());
+      for (int j = 0; j < 3; ++j)
+        scale = std::max(scale, (A_.row(3 * f + j) - A_.row(3 * f + (j + 1) % 3)).cwiseAbs().maxCoeff());
     }
     const Eigen::RowVectorXd extension =
         value(best, detail::plane_barycentric(corner(best, 0), corner(best, 1), corner(best, 2), p));
@@ -154,7 +157,8 @@ class Transfer {
   const VerticesRef& V_;
   const FacesRef& F_;
   const CornerValuesRef& A_;
-  std::vector<int> across_;  // 3 f + j: the face across edge j (corner j to j + 1) of f where no seam parts them, else -1
+  std::vector<int>
+      across_;  // 3 f + j: the face across edge j (corner j to j + 1) of f where no seam parts them, else -1
   std::vector<int> first_, around_;
 };
 

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "meshmorph/metamesh/locate_points.h"
 #include "meshmorph/types.h"
