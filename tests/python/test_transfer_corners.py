@@ -64,3 +64,31 @@ def test_bad_arrays_raise_value_error(identity_morph):
     bad["face"][0] = len(faces) + 5
     with pytest.raises(api.Error, match="face"):
         api.transfer_corners(vertices, faces, uv, result["faces"], bad)
+
+
+def spherical_uvs(vertices, faces):
+    """(3 F, 2) UVs of a spherical projection about the centroid, seamed at longitude 0 like latlong_uvs."""
+    centred = vertices - vertices.mean(axis=0)
+    return latlong_uvs(centred / np.linalg.norm(centred, axis=1, keepdims=True), faces)
+
+
+def test_real_pair_keeps_every_face_within_the_inputs_widest_uv_span(data_dir):
+    import json
+    import pathlib
+
+    cow, tri = api.read_mesh(data_dir / "cow.off"), api.read_mesh(data_dir / "triceratops.off")
+    pairs = json.loads((pathlib.Path(__file__).resolve().parents[2] / "examples" / "cow_triceratops.json")
+                       .read_text())["pairs"]
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs)
+    for side, mesh in (("source", cow), ("target", tri)):
+        uv = spherical_uvs(mesh.vertices, mesh.faces)
+        own = uv.reshape(-1, 3, 2)
+        widest = (own[:, :, 0].max(axis=1) - own[:, :, 0].min(axis=1)).max()  # the input's own faces
+        values = api.transfer_corners(mesh.vertices, mesh.faces, uv, result["faces"], result[f"on_{side}"])
+        values = values["values"].reshape(-1, 3, 2)
+        span = values[:, :, 0].max(axis=1) - values[:, :, 0].min(axis=1)
+        on = result[f"on_{side}"]
+        naive = np.einsum("nk,nkd->nd", on["bary"], own[on["face"]])[result["faces"].ravel()].reshape(-1, 3, 2)
+        naive_span = naive[:, :, 0].max(axis=1) - naive[:, :, 0].min(axis=1)
+        assert (span > widest).sum() == 0, (side, span.max(), widest)
+        assert (naive_span > widest).sum() > 0  # each corner in its own face does smear some across the seam
