@@ -8,7 +8,8 @@ the pixels either render covers stays under MAX_MEAN_DIFFERENCE, which the same 
 result's UV maps removed must exceed. No result face may stretch across a UV seam: its UV edges,
 per unit of 3D edge, stay within twice the densest input face's (a face smeared across the atlas
 reaches a good part of the 0-1 square); the corners' own faces taken naively do break that bound,
-so the check bites. Inputs without UVs or materials give none, and flat shading is kept.
+so the check bites. Inputs without UVs or materials give none, flat shading is kept, colour
+attributes follow their corners, and each face takes the materials of the input faces under it.
 """
 
 import os
@@ -268,6 +269,28 @@ def test_colour_attributes_are_carried_per_side():
     error = np.abs(values[:, 0] - (z + 1) / 2)
     print(f"materials: colour carried with largest error {error.max():.1e}")
     assert error.max() < 1e-3
+
+
+def test_each_face_takes_the_materials_under_it():
+    sphere, cube = sphere_and_cube(uv=False, textured=False)
+    red, blue, green = (textured_material(name, "BLANK") for name in ("red", "blue", "green"))
+    sphere.data.materials.append(red)
+    sphere.data.materials.append(blue)
+    cube.data.materials.append(green)
+    centres = np.array([p.center for p in sphere.data.polygons])
+    sphere.data.polygons.foreach_set("material_index", (centres[:, 2] > 0).astype(np.int32))  # blue on top
+    obj, job, result = bake.bake(bpy.context)
+    assert [m.name for m in obj.data.materials] == ["red to green morph", "blue to green morph"] \
+        or [m.name for m in obj.data.materials] == ["blue to green morph", "red to green morph"], obj.data.materials[:]
+    index = np.empty(len(obj.data.polygons), dtype=np.int32)
+    obj.data.polygons.foreach_get("material_index", index)
+    height = result["source"][result["faces"]].mean(axis=1)[:, 2]
+    names = np.array([obj.data.materials[i].name for i in index])
+    # Faces across the equator take either; all others the one under them.
+    top, bottom = height > 0.05, height < -0.05
+    assert (names[top] == "blue to green morph").all() and (names[bottom] == "red to green morph").all(), \
+        ((names[top] != "blue to green morph").sum(), (names[bottom] != "red to green morph").sum())
+    assert [m.name for m in sphere.data.materials] == ["red", "blue"]  # the inputs keep theirs
 
 
 meshmorph.register()
