@@ -55,12 +55,14 @@ class BakeJob:
     tolerance_percent: float = 0.25
     interpolation: str = "arap"  # api.interpolate's method
     in_betweens: int = 8  # shape keys between Basis and Target
+    surfaces: dict = field(default_factory=dict)  # 'source', 'target': surface_data.Surface
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
-    """(vertices in object space, triangles, matrix_world) of obj, with modifiers applied when they
-    keep the vertex indices the pairs refer to."""
+    """(vertices in object space, triangles, matrix_world, surface_data.Surface) of obj, with modifiers
+    applied when they keep the vertex indices the pairs refer to."""
     from .mesh_data import mesh_arrays
+    from .surface_data import read_surface
 
     if use_modifiers and any(modifier.show_viewport for modifier in obj.modifiers):
         depsgraph = context.evaluated_depsgraph_get()
@@ -71,7 +73,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
                 vertices, faces, notes = mesh_arrays(types.SimpleNamespace(data=mesh))
                 messages.append(("INFO", f"{obj.name}: morphing the mesh with its modifiers applied"))
                 messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-                return vertices, faces, evaluated.matrix_world.copy()
+                return vertices, faces, evaluated.matrix_world.copy(), read_surface(obj, mesh)
             messages.append(("WARNING", f"{obj.name}: modifiers change the vertex count ({len(obj.data.vertices)} "
                                         f"to {len(mesh.vertices)}), so the pairs would not match; morphing the "
                                         "mesh without modifiers"))
@@ -79,7 +81,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
             evaluated.to_mesh_clear()
     vertices, faces, notes = mesh_arrays(obj)
     messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-    return vertices, faces, obj.matrix_world.copy()
+    return vertices, faces, obj.matrix_world.copy(), read_surface(obj, obj.data)
 
 
 def _world(vertices, matrix):
@@ -124,8 +126,8 @@ def prepare(context, check_frames=True):
     validate_pairs(source, target, pairs)
 
     messages = []
-    Vs, Fs, Ms = _mesh_arrays(source, context, settings.use_modifiers, messages)
-    Vt, Ft, Mt = _mesh_arrays(target, context, settings.use_modifiers, messages)
+    Vs, Fs, Ms, source_surface = _mesh_arrays(source, context, settings.use_modifiers, messages)
+    Vt, Ft, Mt, target_surface = _mesh_arrays(target, context, settings.use_modifiers, messages)
     if settings.space == "WORLD":
         from mathutils import Matrix
 
@@ -134,7 +136,8 @@ def prepare(context, check_frames=True):
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
                    settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
-                   settings.interpolation.lower(), settings.in_betweens)
+                   settings.interpolation.lower(), settings.in_betweens,
+                   {"source": source_surface, "target": target_surface})
 
 
 def _named(message, job):
@@ -150,7 +153,10 @@ MORPH_SHARE = 0.9  # of the progress bar; the in-betweens take the rest
 
 def run(job, progress=None):
     """The library calls, the morph then its in-betweens; no Blender data is touched, so it may run on
-    another thread. The library's result with "in_betweens": the shapes at t = i / (K + 1), i = 1..K."""
+    another thread. The library's result with "in_betweens": the shapes at t = i / (K + 1), i = 1..K; with
+    "carried", the inputs' UVs, colours, materials and shading for the result."""
+    from . import carry
+
     api = _load_api()
     morph_progress = None if progress is None else lambda f, stage: progress(MORPH_SHARE * f, stage)
     try:
@@ -166,6 +172,8 @@ def run(job, progress=None):
         result["in_betweens"] = api.interpolate(result["faces"], result["source"], result["target"], ts,
                                                 method=job.interpolation, progress=step_progress) if ts else []
         result["report"]["seconds"]["in_betweens"] = time.perf_counter() - started
+        inputs = {"source": (job.source_vertices, job.source_faces), "target": (job.target_vertices, job.target_faces)}
+        result["carried"] = carry.carry(api, inputs, job.surfaces, result)  # UVs, colours, materials, shading
         if progress is not None:
             progress(1.0, "done")
         return result
@@ -183,11 +191,18 @@ def finish(context, job, result):
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
                                    job.matrix, job.frame_start, job.frame_end, result.get("in_betweens", ()))
+    carried = ""
+    if "carried" in result:
+        from .surface_data import apply_to_result
+
+        result["report"]["carried"], carried, warnings = apply_to_result(
+            obj, job.surfaces, result["carried"], {"source": job.source_name, "target": job.target_name})
+        job.messages.extend(warnings)
     metamesh, seconds = result["report"]["metamesh"], result["report"]["seconds"]
     between = (f", {job.in_betweens} {'ARAP' if job.interpolation == 'arap' else 'linear'} in-betweens "
                f"({seconds.get('in_betweens', 0.0):.1f} s)") if job.in_betweens else ", linear (no in-betweens)"
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
-                                 f"{seconds['total']:.1f} s{between}"))
+                                 f"{seconds['total']:.1f} s{between}" + (f"; {carried}" if carried else "")))
     return obj
 
 
