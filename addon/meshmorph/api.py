@@ -197,7 +197,7 @@ MORPH_METHODS = ("thesis", "common")
 
 def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, basis: str = "ctps-c2a",
           support_radius: float = 2.0, steps: int = 15, max_error_percent: float = 0.45, stages: bool = False,
-          progress=None, method: str = "thesis", tolerance_percent: float = 0.25) -> dict:
+          progress=None, method: str = "common", tolerance_percent: float = 0.25) -> dict:
     """The whole morph of two meshes of one kind (both closed genus 0, or both disk-like).
 
     pairs: the pairs JSON's list, or (source, target[, name]) tuples. progress(fraction, stage) is
@@ -210,9 +210,9 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
     thesis's construction alone). With stages=True the result also has 'stages': {name: {'vertices',
     'faces'[, 'original_index']}} for 'source_simplified' (sphere only; original_index: the input
     index of each vertex), 'source_map', 'source_aligned' (input vertex order) and the same for target.
-    method: 'thesis' (the RBF warp and pseudo-metamesh above) or 'common' (one common triangulation,
-    fold-free in both domains, within tolerance_percent of both inputs; its stages are the maps and
-    'common_source_domain', 'common_target_domain'). basis, support_radius, steps and
+    method: 'common' (the default: one common triangulation, fold-free in both domains, within
+    tolerance_percent of both inputs; its stages are the maps and 'common_source_domain',
+    'common_target_domain') or 'thesis' (the RBF warp and pseudo-metamesh above). basis, support_radius, steps and
     max_error_percent are the thesis method's, tolerance_percent the common one's.
     """
     if method not in MORPH_METHODS:

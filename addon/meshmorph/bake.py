@@ -51,7 +51,7 @@ class BakeJob:
     frame_start: int
     frame_end: int
     messages: list = field(default_factory=list)  # (level, text) for self.report
-    method: str = "thesis"  # api.morph's method
+    method: str = "common"  # api.morph's method
     tolerance_percent: float = 0.25
     interpolation: str = "arap"  # api.interpolate's method
     in_betweens: int = 8  # shape keys between Basis and Target

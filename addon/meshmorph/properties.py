@@ -52,11 +52,11 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
         description="Morph the evaluated meshes when their modifiers keep the vertex indices the pairs refer to")
     method: EnumProperty(
         name="Method",
-        items=(("THESIS", "Thesis", "The thesis's RBF warp and pseudo-metamesh: small metamesh, but it refuses some "
-                                    "pair sets and its first frame is not exactly the source"),
-               ("COMMON", "Common Triangulation", "One triangulation fold-free on both maps and within the "
-                                                  "tolerance of both shapes; more vertices, slower")),
-        default="THESIS")
+        items=(("COMMON", "Common Triangulation", "One triangulation fold-free on both maps and within the "
+                                                  "tolerance of both shapes at both ends"),
+               ("THESIS", "Thesis", "The thesis's RBF warp and pseudo-metamesh: fast, but it refuses some pair sets "
+                                    "and its first frame is not exactly the source")),
+        default="COMMON")
     tolerance: FloatProperty(
         name="Tolerance", default=0.25, min=0.01, max=5.0, precision=2, subtype="PERCENTAGE",
         description="Common Triangulation: the largest distance of the result from each input, in % of its size")

@@ -100,11 +100,14 @@ void expect_valid_disk(const MatrixX3d& V, const MatrixX3i& F, const char* shape
   EXPECT_TRUE(r.manifold) << shape;
 }
 
-// Everything this file asks of a disk morph.
+// Everything this file asks of a disk morph by the thesis method (the pseudo-metamesh: t = 1 is the
+// target exactly; the common method's disks are tested in tests/correspond).
 void expect_disk_morph(const TriangleMesh& source, const TriangleMesh& target, const std::vector<FeaturePair>& pairs) {
   ASSERT_EQ(validate_mesh(source.V, source.F).topology, Topology::kDisk);
   ASSERT_EQ(validate_mesh(target.V, target.F).topology, Topology::kDisk);
-  const MorphResult m = morph(source.V, source.F, target.V, target.F, pairs);
+  MorphOptions thesis;
+  thesis.method = MorphMethod::kThesis;
+  const MorphResult m = morph(source.V, source.F, target.V, target.F, pairs, thesis);
   EXPECT_EQ(m.report["domain"], "disk");
   ASSERT_EQ(m.source.rows(), m.target.rows());
 

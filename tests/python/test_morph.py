@@ -25,7 +25,7 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
     cow, tri = meshes
     pairs = json.loads(PAIRS.read_text())["pairs"]
     stages = []
-    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs,
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="thesis",
                        progress=lambda fraction, stage: stages.append((fraction, stage)))
     F = result["faces"]
     for shape in ("source", "target"):
@@ -50,7 +50,7 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
 def test_common_method_is_fold_free_and_landmark_exact(meshes):
     cow, tri = meshes
     pairs = json.loads(PAIRS.read_text())["pairs"]
-    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="common",
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs,  # the default method
                        tolerance_percent=0.25, stages=True)
     F = result["faces"]
     for shape in ("source", "target"):
@@ -58,6 +58,8 @@ def test_common_method_is_fold_free_and_landmark_exact(meshes):
         assert report["topology"] == "sphere", report["reasons"]
     r = result["report"]
     assert r["method"] == "common"
+    # No bigger than both inputs together (the size target).
+    assert len(result["source"]) <= 1.5 * (len(cow.vertices) + len(tri.vertices))
     c = r["correspondence"]
     assert c["fold_free"] == {"source_domain": True, "target_domain": True}
     assert c["approximation"]["source_max_error_percent"] <= 0.25 + 1e-9
@@ -75,7 +77,8 @@ def test_morph_can_be_cancelled_and_rejects_bad_input(meshes, data_dir):
     cow, tri = meshes
     pairs = json.loads(PAIRS.read_text())["pairs"]
     with pytest.raises(api.CancelledError):
-        api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, progress=lambda f, s: s != "align")
+        api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="thesis",
+                  progress=lambda f, s: s != "align")
     mushroom = api.read_mesh(data_dir / "mushroom.off")
     with pytest.raises(api.InvalidMeshError, match="sphere-like but the target is disk-like"):
         api.morph(cow.vertices, cow.faces, mushroom.vertices, mushroom.faces, [(0, 0)])
@@ -108,9 +111,9 @@ def test_cli_morph_writes_the_outputs(tmp_path, data_dir):
 def test_morph_keeps_its_stages_on_request(meshes):
     cow, tri = meshes
     pairs = json.loads(PAIRS.read_text())["pairs"]
-    plain = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs)
+    plain = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, method="thesis")
     assert "stages" not in plain
-    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, stages=True)
+    result = api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, pairs, stages=True, method="thesis")
     stages = result["stages"]
     assert list(stages) == [f"{side}_{stage}" for side in ("source", "target")
                             for stage in ("simplified", "map", "aligned")]
@@ -135,7 +138,7 @@ def test_morph_keeps_its_stages_on_request(meshes):
 def test_disk_morph_stages_have_no_simplified_mesh():
     V, F = grid_disk(8)
     W = V * [1.5, 0.8, 1.0] + [0, 0, 0.2]
-    result = api.morph(V, F, W, F, [(0, 0), (40, 40)], stages=True)
+    result = api.morph(V, F, W, F, [(0, 0), (40, 40)], stages=True, method="thesis")
     assert sorted(result["stages"]) == ["source_aligned", "source_map", "target_aligned", "target_map"]
     assert np.allclose(result["stages"]["source_map"]["vertices"][:, 2], 0.0)
 
@@ -143,7 +146,7 @@ def test_disk_morph_stages_have_no_simplified_mesh():
 def test_cli_morph_writes_the_stages(tmp_path, data_dir):
     out = tmp_path / "morph"
     done = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
-                           "--out", out, "--stages", out / "stages", "--max-error", "0.3"],
+                           "--out", out, "--stages", out / "stages", "--max-error", "0.3", "--method", "thesis"],
                           capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     cow = api.read_mesh(data_dir / "cow.off")

@@ -25,7 +25,7 @@ MorphMethod parse_morph_method(const std::string& name);
 const char* to_string(MorphMethod method);
 
 struct MorphOptions {
-  MorphMethod method = MorphMethod::kThesis;  // kCommon is not yet the default: see README
+  MorphMethod method = MorphMethod::kCommon;
   CommonTriangulationOptions common;  // its keep_going is set by morph() from `progress`
   AlignOptions align;         // kThesis
   MetameshOptions metamesh;   // kThesis
