@@ -217,6 +217,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       report.edge_flips += flip_toward_surfaces(T, source, target, on_source, on_target, source_tolerance,
                                                 target_tolerance, changed);
     }
+    report.edge_flips += flip_degenerate_faces(T, on_source, on_target);
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
     report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws);

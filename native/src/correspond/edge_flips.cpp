@@ -98,4 +98,40 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
   return flips;
 }
 
+int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target) {
+  // Flat by the library's rule for a zero-area face (validate_mesh), with a margin: twice the area
+  // below 1e-9 of the longest edge squared.
+  constexpr double kFlat = 1e-9;
+  const auto flat_on = [&](const std::vector<Vec3>& x, const Face& f) {
+    const Vec3 e0 = x[f[1]] - x[f[0]], e1 = x[f[2]] - x[f[1]], e2 = x[f[0]] - x[f[2]];
+    const double longest = std::max({e0.squaredNorm(), e1.squaredNorm(), e2.squaredNorm()});
+    return e0.cross(e2).norm() <= kFlat * longest;
+  };
+  const auto flat = [&](const Face& f) { return flat_on(on_source.x, f) || flat_on(on_target.x, f); };
+  int flips = 0;
+  EdgeFaces edges(T.faces);
+  for (std::size_t f = 0; f < T.faces.size(); ++f) {
+    if (!flat(T.faces[f])) continue;
+    // Its edges longest first, by the larger of the two surfaces' lengths.
+    const Face face = T.faces[f];
+    std::array<std::pair<double, int>, 3> order;
+    for (int k = 0; k < 3; ++k) {
+      const int u = face[k], v = face[(k + 1) % 3];
+      order[k] = {-std::max((on_source.x[u] - on_source.x[v]).norm(), (on_target.x[u] - on_target.x[v]).norm()), k};
+    }
+    std::sort(order.begin(), order.end());
+    for (const auto& [length, k] : order) {
+      const int u = face[k], v = face[(k + 1) % 3];
+      EdgeQuad q{};
+      if (!edge_quad(T, edges, u, v, q)) continue;
+      if (flat({u, q.z, q.w}) || flat({q.z, v, q.w})) continue;
+      if (flip_edge(T, edges, u, v)) {
+        ++flips;
+        break;
+      }
+    }
+  }
+  return flips;
+}
+
 }  // namespace meshmorph::correspond

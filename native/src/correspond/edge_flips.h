@@ -25,4 +25,9 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
                          const Lifting& on_target, double source_tolerance, double target_tolerance,
                          const std::vector<char>& near);
 
+// Faces of no area on a lifted surface (three corners lifted onto one line: where T's vertices sit on a
+// straight crease of an input, or two on one input point) have their longest edge flipped, where both
+// embeddings allow and the two new faces have area on both surfaces. Returns the number of flips.
+int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target);
+
 }  // namespace meshmorph::correspond
