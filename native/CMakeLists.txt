@@ -46,6 +46,7 @@ add_library(meshmorph_core STATIC
   src/correspond/coarse_domain.cpp
   src/correspond/approximation_phase.cpp
   src/correspond/common_triangulation.cpp
+  src/morph/check_landmark_order.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
   src/warp/laplacian_warp.cpp

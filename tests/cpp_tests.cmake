@@ -20,7 +20,9 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/pseudo_metamesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/surface_distance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/morph_disk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/check_landmark_order.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/correspond/common_triangulation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/correspond/primitive_bed.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity_json.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/self_intersections.cpp

@@ -6,6 +6,7 @@
 #include "detail/linear_subdivision.h"
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/surface_distance.h"
+#include "meshmorph/morph/check_landmark_order.h"
 #include "meshmorph/morph/check_pairs.h"
 #include "meshmorph/parameterize/parameterize.h"
 #include "meshmorph/validate/validate_mesh.h"
@@ -84,6 +85,17 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     finer_result.report["subdivided"] = {{"source_levels", source_levels}, {"target_levels", target_levels}};
     finer_result.report["input"] = r["input"];
     return finer_result;
+  }
+
+  if (options.method == MorphMethod::kCommon) {
+    // The common method carries any consistent set; a set whose landmarks are in another order on the
+    // target (left and right swapped) is refused here, before the heavy work. The thesis path refuses
+    // in its warp.
+    t = Clock::now();
+    const LandmarkOrderReport order = check_landmark_order(pairs, Vs, Fs, Vt, Ft, domain);
+    r["landmark_order"] = {{"judged_triples", order.judged_triples}, {"reversed_triples", order.reversed_triples},
+                           {"worst_share", order.worst_share}};
+    r["seconds"]["landmark_order"] = since(t);
   }
 
   report_progress(0.1, "parameterize");
