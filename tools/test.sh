@@ -21,6 +21,7 @@ cmake --build build -j"$jobs"
 ./build/native/bench/meshmorph_bench_param --quick
 ./build/native/bench/meshmorph_bench_morph --quick
 ./build/native/bench/meshmorph_bench_interpolate --quick
+./build/native/bench/meshmorph_bench_ground_truth --quick
 ./tools/fuzz.sh 30  # every reader, the pairs JSON and validate_mesh under libFuzzer, 30 s each
 
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHMORPH_SANITIZE=ON \

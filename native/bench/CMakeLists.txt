@@ -56,3 +56,11 @@ add_executable(meshmorph_bench_interpolate bench_interpolate.cpp)
 target_link_libraries(meshmorph_bench_interpolate PRIVATE meshmorph_bench_support meshmorph_core)
 target_compile_options(meshmorph_bench_interpolate PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_bench_interpolate PRIVATE MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# meshmorph_bench_ground_truth: a real mesh against its own decimated, subdivided and deformed copy, where
+# the correspondence is known: the map error of the common method and of the thesis with 10, 25 and 50
+# random landmarks (see README.md). Public headers only.
+add_executable(meshmorph_bench_ground_truth bench_ground_truth.cpp)
+target_link_libraries(meshmorph_bench_ground_truth PRIVATE meshmorph_bench_support meshmorph_core)
+target_compile_options(meshmorph_bench_ground_truth PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_bench_ground_truth PRIVATE _USE_MATH_DEFINES)
