@@ -45,10 +45,12 @@ add_library(meshmorph_core STATIC
   src/correspond/map_walk.cpp
   src/correspond/coarse_domain.cpp
   src/correspond/approximation_phase.cpp
+  src/correspond/edge_flips.cpp
   src/correspond/common_triangulation.cpp
   src/morph/check_landmark_order.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
+  src/morph/transfer_corners.cpp
   src/warp/laplacian_warp.cpp
   src/measure/fidelity.cpp
   src/measure/fidelity_json.cpp

@@ -1,12 +1,12 @@
-"""Bake: the morph of Scene.meshmorph.source into its target as a new object with shape keys.
+"""Bake, the job: the morph of Scene.meshmorph.source into its target as a new object with shape keys.
 
 prepare() reads and validates the scene on the main thread and copies the meshes into numpy arrays;
-run() is the library call and touches no Blender data, so the operator runs it on a worker thread
-(the native code releases the GIL) while a modal timer shows progress; finish() builds the result.
-bake() is the three in a row, for background mode, batch.py and tests.
+run() is the library calls and touches no Blender data, so the operator (bake_operators.py) runs it on
+a worker thread (the native code releases the GIL) while a modal timer shows progress; finish() builds
+the result. bake() is the three in a row, for background mode, batch.py and tests. The panel is
+bake_panel.py.
 """
 
-import threading
 import time
 import traceback
 import types
@@ -27,6 +27,8 @@ class BakeCancelled(BakeError):
 
 
 def _load_api():
+    """The native module, imported on first use (the add-on's one way), so that registering is cheap and
+    a missing build gives a report instead of a failed register."""
     try:
         from . import api
     except ImportError as error:
@@ -51,12 +53,16 @@ class BakeJob:
     messages: list = field(default_factory=list)  # (level, text) for self.report
     method: str = "thesis"  # api.morph's method
     tolerance_percent: float = 0.25
+    interpolation: str = "arap"  # api.interpolate's method
+    in_betweens: int = 8  # shape keys between Basis and Target
+    surfaces: dict = field(default_factory=dict)  # 'source', 'target': surface_data.Surface
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
-    """(vertices in object space, triangles, matrix_world) of obj, with modifiers applied when they
-    keep the vertex indices the pairs refer to."""
+    """(vertices in object space, triangles, matrix_world, surface_data.Surface) of obj, with modifiers
+    applied when they keep the vertex indices the pairs refer to."""
     from .mesh_data import mesh_arrays
+    from .surface_data import read_surface
 
     if use_modifiers and any(modifier.show_viewport for modifier in obj.modifiers):
         depsgraph = context.evaluated_depsgraph_get()
@@ -67,7 +73,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
                 vertices, faces, notes = mesh_arrays(types.SimpleNamespace(data=mesh))
                 messages.append(("INFO", f"{obj.name}: morphing the mesh with its modifiers applied"))
                 messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-                return vertices, faces, evaluated.matrix_world.copy()
+                return vertices, faces, evaluated.matrix_world.copy(), read_surface(obj, mesh)
             messages.append(("WARNING", f"{obj.name}: modifiers change the vertex count ({len(obj.data.vertices)} "
                                         f"to {len(mesh.vertices)}), so the pairs would not match; morphing the "
                                         "mesh without modifiers"))
@@ -75,7 +81,7 @@ def _mesh_arrays(obj, context, use_modifiers, messages):
             evaluated.to_mesh_clear()
     vertices, faces, notes = mesh_arrays(obj)
     messages.extend(("INFO", f"{obj.name}: {note}") for note in notes)
-    return vertices, faces, obj.matrix_world.copy()
+    return vertices, faces, obj.matrix_world.copy(), read_surface(obj, obj.data)
 
 
 def _world(vertices, matrix):
@@ -120,8 +126,8 @@ def prepare(context, check_frames=True):
     validate_pairs(source, target, pairs)
 
     messages = []
-    Vs, Fs, Ms = _mesh_arrays(source, context, settings.use_modifiers, messages)
-    Vt, Ft, Mt = _mesh_arrays(target, context, settings.use_modifiers, messages)
+    Vs, Fs, Ms, source_surface = _mesh_arrays(source, context, settings.use_modifiers, messages)
+    Vt, Ft, Mt, target_surface = _mesh_arrays(target, context, settings.use_modifiers, messages)
     if settings.space == "WORLD":
         from mathutils import Matrix
 
@@ -129,7 +135,9 @@ def prepare(context, check_frames=True):
     else:
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
-                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance)
+                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
+                   settings.interpolation.lower(), settings.in_betweens,
+                   {"source": source_surface, "target": target_surface})
 
 
 def _named(message, job):
@@ -140,12 +148,35 @@ def _named(message, job):
     return f"{job.source_name}: {message}"
 
 
+MORPH_SHARE = 0.9  # of the progress bar; the in-betweens take the rest
+
+
 def run(job, progress=None):
-    """The library call; no Blender data is touched, so it may run on another thread."""
+    """The library calls, the morph then its in-betweens; no Blender data is touched, so it may run on
+    another thread. The library's result with "in_betweens": the shapes at t = i / (K + 1), i = 1..K; with
+    "carried", the inputs' UVs, colours, materials and shading for the result."""
+    from . import carry
+
     api = _load_api()
+    morph_progress = None if progress is None else lambda f, stage: progress(MORPH_SHARE * f, stage)
     try:
-        return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        result = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
+                           progress=morph_progress, method=job.method, tolerance_percent=job.tolerance_percent)
+        ts = [i / (job.in_betweens + 1) for i in range(1, job.in_betweens + 1)]
+        started = time.perf_counter()
+        stage = f"{job.interpolation} in-betweens"
+        step_progress = None if progress is None else \
+            lambda f: progress(MORPH_SHARE + (1 - MORPH_SHARE) * f, stage)
+        if step_progress is not None and step_progress(0.0) is False:
+            raise api.CancelledError("cancelled")
+        result["in_betweens"] = api.interpolate(result["faces"], result["source"], result["target"], ts,
+                                                method=job.interpolation, progress=step_progress) if ts else []
+        result["report"]["seconds"]["in_betweens"] = time.perf_counter() - started
+        inputs = {"source": (job.source_vertices, job.source_faces), "target": (job.target_vertices, job.target_faces)}
+        result["carried"] = carry.carry(api, inputs, job.surfaces, result)  # UVs, colours, materials, shading
+        if progress is not None:
+            progress(1.0, "done")
+        return result
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
@@ -159,11 +190,31 @@ def finish(context, job, result):
         raise BakeError(f"{job.source_name if source is None else job.target_name}: the object was removed "
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
-                                   job.matrix, job.frame_start, job.frame_end)
-    metamesh = result["report"]["metamesh"]
+                                   job.matrix, job.frame_start, job.frame_end, result.get("in_betweens", ()))
+    carried = ""
+    if "carried" in result:
+        from .surface_data import apply_to_result
+
+        result["report"]["carried"], carried, warnings = apply_to_result(
+            obj, job.surfaces, result["carried"], {"source": job.source_name, "target": job.target_name})
+        job.messages.extend(warnings)
+    metamesh, seconds = result["report"]["metamesh"], result["report"]["seconds"]
+    between = (f", {job.in_betweens} {'ARAP' if job.interpolation == 'arap' else 'linear'} in-betweens "
+               f"({seconds.get('in_betweens', 0.0):.1f} s)") if job.in_betweens else ", linear (no in-betweens)"
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
-                                 f"{result['report']['seconds']['total']:.1f} s"))
+                                 f"{seconds['total']:.1f} s{between}" + (f"; {carried}" if carried else "")))
     return obj
+
+
+def include_frames(scene, job):
+    """Widens the scene's frame range to hold the bake's frames, for playback in the GUI; a message says
+    so when it changed."""
+    start, end = min(scene.frame_start, job.frame_start), max(scene.frame_end, job.frame_end)
+    if (start, end) != (scene.frame_start, scene.frame_end):
+        # frame_end first: Blender moves the end when the start passes it.
+        scene.frame_end, scene.frame_start = end, start
+        job.messages.append(("INFO", f"{scene.name}: frame range set to {start}-{end} to include the morph's "
+                                     f"frames {job.frame_start}-{job.frame_end}"))
 
 
 def bake(context, progress=None):
@@ -195,194 +246,3 @@ def is_running():
 def _print_progress(fraction, stage):
     print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
     return True
-
-
-class MESHMORPH_OT_bake(bpy.types.Operator):
-    """Bake the morph of the scene's source into its target as a new object with shape keys Basis and
-    Target, keyframed over the frame range (Esc cancels)"""
-
-    bl_idname = "meshmorph.bake"
-    bl_label = "Bake Morph"
-    bl_options = {"REGISTER", "UNDO"}
-
-    def _report_all(self, messages):
-        for level, text in messages:
-            self.report({level}, text)
-
-    def _fail(self, error):
-        # A cancel is the user's choice, not a failure of the bake.
-        self.report({"WARNING"} if isinstance(error, BakeCancelled) else {"ERROR"}, str(error))
-        return {"CANCELLED"}
-
-    def execute(self, context):
-        try:
-            obj, job, _ = bake(context, _print_progress if bpy.app.background else None)
-        except BakeError as error:
-            return self._fail(error)
-        except Exception as error:  # a bug, or a module that does not match api.py: a report, not a traceback
-            return self._fail(unexpected(context, error))
-        self._report_all(job.messages)
-        return {"FINISHED"}
-
-    def invoke(self, context, event):
-        if bpy.app.background or context.window is None:
-            return self.execute(context)
-        if is_running():
-            self.report({"ERROR"}, "A bake is already running; wait for it or press Esc to cancel it")
-            return {"CANCELLED"}
-        try:
-            self._job = prepare(context)
-        except BakeError as error:
-            return self._fail(error)
-        except Exception as error:
-            return self._fail(unexpected(context, error))
-        self._cancel = threading.Event()
-        self._state = {"fraction": 0.0, "stage": "starting", "result": None, "error": None}
-        self._worker = threading.Thread(target=self._work, name="meshmorph bake", daemon=True)
-        self._worker.start()
-        wm = context.window_manager
-        self._timer = wm.event_timer_add(0.1, window=context.window)
-        wm.progress_begin(0, 100)
-        wm.modal_handler_add(self)
-        _RUNNING.add(self._job.source_name)
-        self._show(context)
-        return {"RUNNING_MODAL"}
-
-    def _work(self):
-        def progress(fraction, stage):
-            self._state["fraction"], self._state["stage"] = fraction, stage
-            return not self._cancel.is_set()
-
-        try:
-            self._state["result"] = run(self._job, progress)
-        except BaseException as error:  # handed to the main thread, which reports it
-            self._state["error"] = error
-
-    def _show(self, context):
-        percent = int(100 * self._state["fraction"])
-        stage = "cancelling" if self._cancel.is_set() else self._state["stage"]
-        text = f"Baking morph {self._job.source_name} to {self._job.target_name}: {stage} {percent}%  (Esc to cancel)"
-        if text == getattr(self, "_shown", None):
-            return  # redraw only on news; the viewport may be slow to draw
-        self._shown = text
-        context.window_manager.progress_update(percent)
-        if context.workspace is not None:
-            context.workspace.status_text_set(text)
-        elif context.area is not None:
-            context.area.header_text_set(text)
-
-    def _end(self, context):
-        _RUNNING.discard(self._job.source_name)
-        wm = context.window_manager
-        wm.event_timer_remove(self._timer)
-        wm.progress_end()
-        if context.workspace is not None:
-            context.workspace.status_text_set(None)
-        elif context.area is not None:
-            context.area.header_text_set(None)
-
-    def modal(self, context, event):
-        if event.type == "ESC" and event.value == "PRESS" and not self._cancel.is_set():
-            self._cancel.set()
-            self._cancelled_at = time.monotonic()
-        if event.type != "TIMER":
-            return {"RUNNING_MODAL"}
-        if self._worker.is_alive():
-            if self._cancel.is_set() and time.monotonic() - self._cancelled_at > ABANDON_AFTER_SECONDS:
-                # The library looks for a cancel between its stages only; rather than keep the user waiting
-                # for a long stage, leave the worker to stop at the next one and drop whatever it returns.
-                self._end(context)
-                self.report({"WARNING"}, f"{self._job.source_name}: bake cancelled; nothing was created "
-                                         "(the library ends its current stage in the background)")
-                return {"CANCELLED"}
-            self._show(context)
-            return {"RUNNING_MODAL"}
-        self._end(context)
-        error = self._state["error"]
-        if error is None and self._cancel.is_set():
-            error = BakeCancelled(f"{self._job.source_name}: bake cancelled; nothing was created")
-        try:
-            if error is not None:
-                raise error
-            finish(context, self._job, self._state["result"])
-        except BakeError as failure:
-            return self._fail(failure)
-        except Exception as failure:  # a bug must still end the modal operator cleanly
-            return self._fail(unexpected(context, failure))
-        self._report_all(self._job.messages)
-        return {"FINISHED"}
-
-
-class MESHMORPH_OT_stage_previews(bpy.types.Operator):
-    """Show the morph's stages side by side: each input simplified, its sphere or disk map, and the map
-    after aligning the feature pairs (pairs marked)"""
-
-    bl_idname = "meshmorph.stage_previews"
-    bl_label = "Stage Previews"
-    bl_options = {"REGISTER", "UNDO"}
-
-    def execute(self, context):
-        from . import stages
-
-        try:
-            collection, messages = stages.make_previews(context)
-        except BakeError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        except Exception as error:
-            self.report({"ERROR"}, str(unexpected(context, error)))
-            return {"CANCELLED"}
-        for level, text in messages:
-            self.report({level}, text)
-        return {"FINISHED"}
-
-
-class MESHMORPH_PT_bake(bpy.types.Panel):
-    bl_label = "Bake"
-    bl_idname = "MESHMORPH_PT_bake"
-    bl_parent_id = "MESHMORPH_PT_main"
-    bl_space_type = "VIEW_3D"
-    bl_region_type = "UI"
-    bl_category = "Morph"
-
-    def draw(self, context):
-        layout = self.layout
-        settings = context.scene.meshmorph
-        layout.use_property_split = True
-        layout.use_property_decorate = False
-        column = layout.column(align=True)
-        column.prop(settings, "frame_start", text="Frame Start")
-        column.prop(settings, "frame_end", text="End")
-        layout.prop(settings, "space")
-        layout.prop(settings, "use_modifiers")
-        layout.prop(settings, "method")
-        if settings.method == "COMMON":
-            layout.prop(settings, "tolerance")
-        row = layout.row(align=True)
-        row.scale_y = 1.4
-        row.enabled = not is_running()
-        row.operator(MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA", text="Baking..." if is_running() else None)
-        layout.operator(MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
-        obj = context.active_object
-        if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
-            layout.prop(obj, bake_result.CONTROL_PATH, text="Morph", slider=True)
-
-
-OPERATORS = (MESHMORPH_OT_bake, MESHMORPH_OT_stage_previews)
-CLASSES = OPERATORS + (MESHMORPH_PT_bake,)
-
-
-def register():
-    for cls in OPERATORS:
-        bpy.utils.register_class(cls)
-    # The sub-panel needs its parent, the Morph tab's main panel (panel.py); without it (an older
-    # checkout, a partial install) the operators still work from scripts and F3.
-    if hasattr(bpy.types, "MESHMORPH_PT_main"):
-        bpy.utils.register_class(MESHMORPH_PT_bake)
-
-
-def unregister():
-    if MESHMORPH_PT_bake.is_registered:
-        bpy.utils.unregister_class(MESHMORPH_PT_bake)
-    for cls in reversed(OPERATORS):
-        bpy.utils.unregister_class(cls)

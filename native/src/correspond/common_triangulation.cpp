@@ -71,6 +71,9 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
           {"approximation",
            {{"rounds", a.rounds},
             {"edge_splits", a.edge_splits},
+            {"edge_flips", a.edge_flips},
+            {"refused_splits", a.refused_splits},
+            {"point_insertions", a.point_insertions},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
             {"faces_over", a.faces_over},
@@ -107,7 +110,8 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
   const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;
   report.approximation = correspond::refine_onto_both(
       T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
-      report.vertex_cap, on_source, on_target, options.keep_going);
+      report.vertex_cap, on_source, on_target, options.keep_going,
+      {options.insert_worst_points, options.flips});
   report.approximation.source_max_error /= source_unit;
   report.approximation.max_error_percent /= target_unit;
 
@@ -116,6 +120,8 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
     result.F.row(static_cast<Eigen::Index>(f)) << T.faces[f][0], T.faces[f][1], T.faces[f][2];
   result.source = rows_of(on_source.x);
   result.target = rows_of(on_target.x);
+  result.on_source = std::move(on_source.on);
+  result.on_target = std::move(on_target.on);
   // The landmarks land exactly on the feature vertices at both ends.
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     result.source.row(landmarks[k].vertex) = Vs.row(pairs[k].source);
