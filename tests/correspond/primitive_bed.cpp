@@ -198,10 +198,11 @@ std::string case_name(const std::string& s, const std::string& t, std::size_t n)
   return s + " -> " + t + ", " + std::to_string(n) + (n == 1 ? " pair" : " pairs");
 }
 
-// What fails today, found by running this bed on 2026-12-16 (main at 63cc5d4): these run and print, but
+// What fails today, found by running this bed on 2026-12-16 (main at 63cc5d4, and the same 44 again at
+// fb58129 with its new approximation phase): these run and print, but
 // are not held to the checks until the method is fixed (see the file's comment). Two kinds:
 //  - "not the identity": two identical meshes with exact pairs give a T that is as far from the input
-//    as the tolerance allows (0.18-0.25 % of the diagonal, dense Hausdorff), not within 1e-6;
+//    as the tolerance allows (0.17-0.25 % of the diagonal, dense Hausdorff), not within 1e-6;
 //  - "could not be brought together": the landmark phase gives up ("the feature pairs ... could not be
 //    brought together without folding the map"), every time with the cone and 6 or 8 pairs.
 const std::map<std::string, std::string>& known_failing() {
