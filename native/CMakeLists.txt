@@ -47,6 +47,7 @@ add_library(meshmorph_core STATIC
   src/correspond/approximation_phase.cpp
   src/correspond/edge_flips.cpp
   src/correspond/common_triangulation.cpp
+  src/morph/check_landmark_order.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
   src/morph/transfer_corners.cpp
