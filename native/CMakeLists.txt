@@ -19,6 +19,13 @@ add_library(meshmorph_core STATIC
   src/io/write_file.cpp
   src/validate/validate_mesh.cpp
   src/validate/report_json.cpp
+  src/repair/work_mesh.cpp
+  src/repair/weld_seams.cpp
+  src/repair/collapse_degenerate.cpp
+  src/repair/split_non_manifold.cpp
+  src/repair/components.cpp
+  src/repair/orient.cpp
+  src/repair/repair_mesh.cpp
   src/normalize/normalize.cpp
   src/simplify/simplify.cpp
   src/parameterize/disk_map.cpp
@@ -48,6 +55,7 @@ add_library(meshmorph_core STATIC
   src/correspond/common_triangulation.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
+  src/morph/repair_inputs.cpp
   src/warp/laplacian_warp.cpp
   src/measure/fidelity.cpp
   src/measure/fidelity_json.cpp
@@ -88,11 +96,13 @@ if(MESHMORPH_CHOLMOD AND CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   set_source_files_properties(src/interpolate/spd_solver.cpp PROPERTIES COMPILE_DEFINITIONS MESHMORPH_HAVE_CHOLMOD)
 endif()
 
-# The sources that use CGAL (self-intersections, and the exact orientation test of detail/orientation.h), on their own: CGAL::CGAL's usage requirements add
+# The sources that use CGAL (self-intersections, the exact orientation test of detail/orientation.h, hole filling), on their own: CGAL::CGAL's usage requirements add
 # -frounding-math, which the rest of the library should not be compiled with, and its headers are slow.
 # The library takes only CGAL's link dependencies (gmp, mpfr).
 find_package(CGAL 5.5 REQUIRED)
-add_library(meshmorph_cgal OBJECT src/measure/self_intersections.cpp src/detail/orientation.cpp)
+add_library(meshmorph_cgal OBJECT src/measure/self_intersections.cpp src/detail/orientation.cpp src/repair/fill_holes.cpp)
+# Hole filling fairs its patches with a sparse solve: CGAL's Eigen support (Eigen_solver_traits).
+set_source_files_properties(src/repair/fill_holes.cpp PROPERTIES COMPILE_DEFINITIONS CGAL_EIGEN3_ENABLED)
 target_include_directories(meshmorph_cgal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(meshmorph_cgal PRIVATE CGAL::CGAL Eigen3::Eigen)
 target_compile_options(meshmorph_cgal PRIVATE -Wall -Wextra)

@@ -193,11 +193,30 @@ def pseudo_metamesh(source_vertices, source_faces, source_map, target_vertices, 
 
 
 MORPH_METHODS = ("thesis", "common")
+REPAIR_LEVELS = ("none", "safe", "fill-holes")
+HOLE_FILLING = ("all", "all-but-largest")
+
+
+def repair_mesh(vertices, faces, level: str = "safe", holes: str = "all") -> dict:
+    """Repairs a mesh as morph() does before validating it.
+
+    level: 'safe' (weld seam duplicates, collapse zero-area and needle faces, split non-manifold
+    vertices, keep the largest piece, orient consistently and outward), 'fill-holes' (the same and fill
+    holes with CGAL's refine-and-fair: holes='all' makes it closed, 'all-but-largest' disk-like) or
+    'none'. Returns {'vertices', 'faces', 'input_vertex' (per output vertex its input vertex, -1 for a
+    fill vertex), 'output_vertex' (per input vertex its output vertex, -1 when left out), 'filled' (per
+    output face), 'changed', 'report' (counts, and 'notes': one sentence per change)}.
+    """
+    if level not in REPAIR_LEVELS:
+        raise ValueError(f"unknown repair level {level!r}; choose one of {', '.join(REPAIR_LEVELS)}")
+    if holes not in HOLE_FILLING:
+        raise ValueError(f"unknown hole filling {holes!r}; choose one of {', '.join(HOLE_FILLING)}")
+    return _native.repair_mesh(as_vertices(vertices), as_faces(faces), level, holes)
 
 
 def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, basis: str = "ctps-c2a",
           support_radius: float = 2.0, steps: int = 15, max_error_percent: float = 0.45, stages: bool = False,
-          progress=None, method: str = "thesis", tolerance_percent: float = 0.25) -> dict:
+          progress=None, method: str = "thesis", tolerance_percent: float = 0.25, repair: str = "safe") -> dict:
     """The whole morph of two meshes of one kind (both closed genus 0, or both disk-like).
 
     pairs: the pairs JSON's list, or (source, target[, name]) tuples. progress(fraction, stage) is
@@ -212,7 +231,14 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
     fold-free in both domains, within tolerance_percent of both inputs; its stages are the maps and
     'common_source_domain', 'common_target_domain'). basis, support_radius, steps and
     max_error_percent are the thesis method's, tolerance_percent the common one's.
+    repair: how each input is repaired first (see repair_mesh): 'safe' (default: weld seam duplicates,
+    collapse zero-area faces, split non-manifold vertices, keep the largest piece, orient outward),
+    'fill-holes' (also fill holes: all of them when either mesh is closed, else all but the longest),
+    'none'. Pairs stay in the inputs' numbering. What was done is in report['notes'] ({'source': [...],
+    'target': [...]}) and report['repair']; faces lying in filled holes at both ends are dropped.
     """
+    if repair not in REPAIR_LEVELS:
+        raise ValueError(f"unknown repair level {repair!r}; choose one of {', '.join(REPAIR_LEVELS)}")
     if method not in MORPH_METHODS:
         raise ValueError(f"unknown morph method {method!r}; choose one of {', '.join(MORPH_METHODS)}")
     if not (0.01 <= float(tolerance_percent) <= 100):
@@ -220,7 +246,7 @@ def morph(source_vertices, source_faces, target_vertices, target_faces, pairs, b
     return _native.morph(as_vertices(source_vertices, "source_vertices"), as_faces(source_faces, "source_faces"),
                          as_vertices(target_vertices, "target_vertices"), as_faces(target_faces, "target_faces"),
                          as_pairs(pairs), basis, float(support_radius), int(steps), float(max_error_percent),
-                         bool(stages), progress, method, float(tolerance_percent))
+                         bool(stages), progress, method, float(tolerance_percent), repair)
 
 
 INTERPOLATION_METHODS = ("arap", "linear")

@@ -1,4 +1,5 @@
 // meshmorph morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--method common|thesis] [--tolerance PERCENT]
+//                 [--repair none|safe|fill-holes]
 //                 [--frames N] [--interpolation linear|arap] [--radius R] [--steps K] [--max-error PERCENT] [--stages DIR] [--json]
 
 #include <cstdio>
@@ -44,7 +45,7 @@ void write_stages(const std::filesystem::path& folder, const std::vector<MorphSt
 }  // namespace
 
 int run_morph(const std::vector<std::string>& words) {
-  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages", "method", "tolerance", "interpolation"});
+  const Arguments args = parse_arguments(words, {"json"}, {"pairs", "out", "frames", "radius", "steps", "max-error", "stages", "method", "tolerance", "interpolation", "repair"});
   if (args.positional.size() != 2) throw UsageError("morph takes a source and a target mesh file");
   const std::string& source_path = args.positional[0];
   const std::string& target_path = args.positional[1];
@@ -83,6 +84,13 @@ int run_morph(const std::vector<std::string>& words) {
     if (!(options.common.tolerance_percent >= 0.01 && options.common.tolerance_percent <= 100))
       throw UsageError("--tolerance must be a percentage from 0.01 to 100, not '" + args.value("tolerance") + "'");
   }
+  if (args.has("repair")) {
+    try {
+      options.repair = parse_repair_level(args.value("repair"));
+    } catch (const std::invalid_argument&) {
+      throw UsageError("--repair must be none, safe or fill-holes, not '" + args.value("repair") + "'");
+    }
+  }
   options.keep_stages = args.has("stages");
   // The folders first: a name the system refuses fails now, not after the morph's minutes.
   create_folder(out);
@@ -117,12 +125,21 @@ int run_morph(const std::vector<std::string>& words) {
   if (args.has("stages")) write_stages(args.value("stages"), result.stages);
   result.report["source_file"] = source_path;
   result.report["target_file"] = target_path;
-  result.report["notes"] = {{"source", source.notes}, {"target", target.notes}};
+  // What reading changed, then what the repairs did (morph's own notes, when it repaired anything).
+  nlohmann::json notes = {{"source", source.notes}, {"target", target.notes}};
+  if (result.report.contains("notes"))
+    for (const auto& [side, list] : result.report["notes"].items())
+      for (const auto& note : list) notes[side].push_back(note);
+  result.report["notes"] = notes;
   write_file((out / "report.json").string(), result.report.dump(2) + '\n');
 
   if (args.has("json")) {
     std::cout << result.report.dump(2) << '\n';
   } else {
+    for (const auto& [side, list] : notes.items())
+      for (const auto& note : list)
+        std::cout << (side == "source" ? source_path : side == "target" ? target_path : out.string()) << ": "
+                  << note.get<std::string>() << '\n';
     std::cout << source_path << " -> " << target_path << ": metamesh of " << result.source.rows() << " vertices and "
               << result.F.rows() << " faces, landmark gap " << result.report["alignment"]["landmark_gap"] << ", "
               << result.report["seconds"]["total"].get<double>() << " s; wrote " << out.string() << '\n';

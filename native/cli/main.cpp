@@ -26,7 +26,7 @@ constexpr const char* kUsageText =
     "      map onto the unit disk (u v 0) or sphere; default ELRP for disks, curvature for closed meshes\n"
     "  morph SOURCE TARGET --pairs PAIRS.json --out OUTDIR [--method common|thesis] [--tolerance PERCENT]\n"
     "        [--frames N] [--interpolation linear|arap] [--radius R] [--steps K] [--max-error PERCENT]\n"
-    "        [--stages DIR] [--json]\n"
+    "        [--stages DIR] [--repair none|safe|fill-holes] [--json]\n"
     "      one mesh in both shapes: OUTDIR/metamesh_source.obj, metamesh_target.obj, report.json, frames\n"
     "\n"
     "Ranges: --vertices 4 or more, --steps 1 to 1000, --radius 0.01 to 4, --max-error 0 or 0.01 to 100,\n"

@@ -11,6 +11,7 @@ pybind11_add_module(_meshmorph NO_EXTRAS  # no LTO: its serial-compilation note 
   bind_json.cpp
   bind_io.cpp
   bind_validate.cpp
+  bind_repair.cpp
   bind_normalize.cpp
   bind_simplify.cpp
   bind_parameterize.cpp

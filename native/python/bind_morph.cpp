@@ -19,7 +19,7 @@ void bind_morph(py::module_& m) {
       [](const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
          const std::vector<std::tuple<int, int, std::string>>& pairs, const std::string& basis, double support_radius,
          int steps, double max_error_percent, bool stages, py::object progress, const std::string& method,
-         double tolerance_percent) {
+         double tolerance_percent, const std::string& repair) {
         PythonProgress relay(std::move(progress));
         MorphOptions options;
         options.method = parse_morph_method(method);
@@ -29,6 +29,7 @@ void bind_morph(py::module_& m) {
         options.align.steps = steps;
         options.metamesh.max_error_percent = max_error_percent;
         options.keep_stages = stages;
+        options.repair = parse_repair_level(repair);
         options.progress = relay.as_function<std::string>();
         std::vector<FeaturePair> feature_pairs;
         for (const auto& [s, t, name] : pairs) feature_pairs.push_back({s, t, name});
@@ -62,7 +63,7 @@ void bind_morph(py::module_& m) {
       py::arg("support_radius") = 2.0, py::arg("steps") = 15,
       py::arg("max_error_percent") = MetameshOptions{}.max_error_percent, py::arg("stages") = false,
       py::arg("progress") = py::none(), py::arg("method") = to_string(MorphOptions{}.method),
-      py::arg("tolerance_percent") = CommonTriangulationOptions{}.tolerance_percent,
+      py::arg("tolerance_percent") = CommonTriangulationOptions{}.tolerance_percent, py::arg("repair") = "safe",
       "The whole morph: metamesh faces, positions at t = 0 and t = 1 (each input's coordinates), report.");
 }
 

@@ -9,6 +9,7 @@ namespace meshmorph::python {
 
 void bind_io(pybind11::module_& m);
 void bind_validate(pybind11::module_& m);
+void bind_repair(pybind11::module_& m);
 void bind_normalize(pybind11::module_& m);
 void bind_simplify(pybind11::module_& m);
 void bind_parameterize(pybind11::module_& m);

@@ -21,6 +21,7 @@ PYBIND11_MODULE(_meshmorph, m) {
 
   meshmorph::python::bind_io(m);
   meshmorph::python::bind_validate(m);
+  meshmorph::python::bind_repair(m);
   meshmorph::python::bind_normalize(m);
   meshmorph::python::bind_simplify(m);
   meshmorph::python::bind_parameterize(m);

@@ -9,6 +9,7 @@
 #include "meshmorph/morph/check_pairs.h"
 #include "meshmorph/parameterize/parameterize.h"
 #include "meshmorph/validate/validate_mesh.h"
+#include "repair_inputs.h"
 
 namespace meshmorph {
 namespace {
@@ -46,6 +47,16 @@ MatrixX3d MorphResult::at(double t) const { return ((1.0 - t) * source + t * tar
 
 MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
                   const std::vector<FeaturePair>& pairs, const MorphOptions& options) {
+  if (options.repair.any()) {  // input preparation: repaired inputs are morphed with the repairs off
+    const RepairedInputs repaired = repair_inputs(Vs, Fs, Vt, Ft, pairs, options.repair);
+    if (repaired.changed) {
+      MorphOptions unrepaired = options;
+      unrepaired.repair = parse_repair_level("none");
+      return morph_repaired(repaired, Vs.rows(), Fs.rows(), Vt.rows(), Ft.rows(), [&](const RepairedInputs& in) {
+        return morph(in.source.V, in.source.F, in.target.V, in.target.F, in.pairs, unrepaired);
+      });
+    }
+  }
   const auto start = Clock::now();
   auto report_progress = [&](double fraction, const std::string& stage) {
     if (options.progress && !options.progress(fraction, stage)) throw CancelledError("the morph was cancelled");

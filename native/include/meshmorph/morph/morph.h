@@ -9,6 +9,7 @@
 #include "meshmorph/correspond/common_triangulation.h"
 #include "meshmorph/io/read_pairs.h"  // read_pairs, for the pairs file a morph takes
 #include "meshmorph/metamesh/pseudo_metamesh.h"
+#include "meshmorph/repair/repair_mesh.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
 
@@ -29,6 +30,11 @@ struct MorphOptions {
   CommonTriangulationOptions common;  // its keep_going is set by morph() from `progress`
   AlignOptions align;         // kThesis
   MetameshOptions metamesh;   // kThesis
+  // Each input is repaired before validation (repair_mesh.h): by default the lossless steps (weld seam
+  // duplicates, collapse zero-area faces, split non-manifold vertices, keep the largest piece, orient
+  // outward); hole filling is asked for (fill_holes: kAll or kAllButLargest both mean "fill", the morph
+  // picks which so that both inputs become of one kind). Pairs are given in the inputs' numbers.
+  RepairOptions repair;
   // Called between stages with the fraction done and the stage's name; returning false cancels
   // (CancelledError).
   std::function<bool(double, const std::string&)> progress;
@@ -65,7 +71,9 @@ struct MorphResult {
 
 // The whole pipeline (thesis §III.5): validate both inputs (of the same kind), parameterize both onto
 // the sphere or the disk (which normalizes and simplifies as the method needs), align the feature
-// pairs, build the pseudo-metamesh.
+// pairs, build the pseudo-metamesh. Before all that, options.repair repairs each input; the report's
+// "notes" say what it did ({"source": ["welded 24 duplicate vertices ...", ...], "target": [...]}),
+// "repair" counts it; absent when neither input needed anything.
 // @throws InvalidMeshError naming "source" or "target", InvalidPairsError, CancelledError
 MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
                   const std::vector<FeaturePair>& pairs, const MorphOptions& options = {});

@@ -1,0 +1,58 @@
+// A vertex where two cones of faces meet only at their tips (or several sheets at one edge's end)
+// becomes one vertex per fan of faces, each copy at the same position and mapped back to the input
+// vertex. The fan is the one of validation: corners joined across edges that have exactly two faces.
+#include <algorithm>
+#include <map>
+
+#include "detail/edge_key.h"
+#include "detail/union_find.h"
+#include "work_mesh.h"
+
+namespace meshmorph::repair {
+
+void split_non_manifold_vertices(WorkMesh& mesh, RepairReport& report) {
+  const std::size_t faces = mesh.F.size();
+  auto corner = [](std::size_t f, int k) { return 3 * f + static_cast<std::size_t>(k); };
+  std::map<long long, std::vector<std::size_t>> sides;  // edge -> the corners (of its start) of its faces
+  for (std::size_t f = 0; f < faces; ++f)
+    for (int k = 0; k < 3; ++k) sides[detail::edge_key(mesh.F[f][k], mesh.F[f][(k + 1) % 3])].push_back(corner(f, k));
+  detail::UnionFind fans(3 * faces);
+  auto corner_at = [&](std::size_t f, int v) {
+    const Face& t = mesh.F[f];
+    return corner(f, t[0] == v ? 0 : (t[1] == v ? 1 : 2));
+  };
+  for (const auto& [key, list] : sides) {
+    if (list.size() != 2) continue;
+    const std::size_t f = list[0] / 3, g = list[1] / 3;
+    const int a = mesh.F[f][list[0] % 3], b = mesh.F[f][(list[0] % 3 + 1) % 3];
+    fans.unite(corner_at(f, a), corner_at(g, a));
+    fans.unite(corner_at(f, b), corner_at(g, b));
+  }
+  // Per vertex, its fans in the order of their first face: the first keeps the vertex.
+  std::vector<std::pair<int, std::size_t>> vertex_corner;  // (vertex, corner), by face order
+  for (std::size_t f = 0; f < faces; ++f)
+    for (int k = 0; k < 3; ++k) vertex_corner.emplace_back(mesh.F[f][k], corner(f, k));
+  std::stable_sort(vertex_corner.begin(), vertex_corner.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t begin = 0; begin < vertex_corner.size();) {
+    std::size_t end = begin;
+    const int v = vertex_corner[begin].first;
+    while (end < vertex_corner.size() && vertex_corner[end].first == v) ++end;
+    std::vector<std::pair<std::size_t, int>> fan_vertex;  // (fan root, its vertex)
+    for (std::size_t k = begin; k < end; ++k) {
+      const std::size_t c = vertex_corner[k].second, root = fans.find(c);
+      auto it = std::find_if(fan_vertex.begin(), fan_vertex.end(), [&](const auto& p) { return p.first == root; });
+      if (it == fan_vertex.end()) {
+        const int copy = fan_vertex.empty() ? v : mesh.add_vertex(mesh.V[v], v < mesh.inputs ? v : mesh.origin[v - mesh.inputs]);
+        fan_vertex.emplace_back(root, copy);
+        it = fan_vertex.end() - 1;
+        if (copy != v) ++report.added_vertex_copies;
+      }
+      mesh.F[c / 3][c % 3] = it->second;
+    }
+    if (fan_vertex.size() > 1) ++report.split_vertices;
+    begin = end;
+  }
+}
+
+}  // namespace meshmorph::repair
