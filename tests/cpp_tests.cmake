@@ -10,6 +10,7 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/io/regressions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/validate/validate_mesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/repair/repair_mesh.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/repair/morph_repaired.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/normalize/normalize.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/simplify/simplify.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parameterize/disk_map.cpp

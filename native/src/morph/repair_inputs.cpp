@@ -11,9 +11,11 @@
 namespace meshmorph {
 namespace {
 
-int remapped(const RepairedMesh& mesh, int vertex, const std::vector<FeaturePair>& pairs, std::size_t k,
-             const char* side) {
+int remapped(const RepairedMesh& mesh, const FacesRef& F, int vertex, const std::vector<FeaturePair>& pairs,
+             std::size_t k, const char* side) {
   const int out = mesh.output_vertex[static_cast<std::size_t>(vertex)];
+  MESHMORPH_REQUIRE(out >= 0 || (F.array() == vertex).any(), InvalidPairsError, pair_label(pairs, k), ": ", side,
+                    " vertex ", vertex, " is used by no face of the ", side, " (an isolated vertex)");
   MESHMORPH_REQUIRE(out >= 0, InvalidPairsError, pair_label(pairs, k), ": ", side, " vertex ", vertex,
                     " is on a smaller piece of the ", side,
                     ", which is left out of the morph (only its largest piece is morphed); pick a vertex "
@@ -41,8 +43,8 @@ RepairedInputs repair_inputs(const VerticesRef& Vs, const FacesRef& Fs, const Ve
   in.changed = in.source.changed || in.target.changed || !in.source.report.notes.empty() ||
                !in.target.report.notes.empty();
   for (std::size_t k = 0; k < pairs.size(); ++k)
-    in.pairs.push_back({remapped(in.source, pairs[k].source, pairs, k, "source"),
-                        remapped(in.target, pairs[k].target, pairs, k, "target"), pairs[k].name});
+    in.pairs.push_back({remapped(in.source, Fs, pairs[k].source, pairs, k, "source"),
+                        remapped(in.target, Ft, pairs[k].target, pairs, k, "target"), pairs[k].name});
   return in;
 }
 

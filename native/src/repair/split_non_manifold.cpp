@@ -2,9 +2,7 @@
 // becomes one vertex per fan of faces, each copy at the same position and mapped back to the input
 // vertex. The fan is the one of validation: corners joined across edges that have exactly two faces.
 #include <algorithm>
-#include <map>
 
-#include "detail/edge_key.h"
 #include "detail/union_find.h"
 #include "work_mesh.h"
 
@@ -13,18 +11,16 @@ namespace meshmorph::repair {
 void split_non_manifold_vertices(WorkMesh& mesh, RepairReport& report) {
   const std::size_t faces = mesh.F.size();
   auto corner = [](std::size_t f, int k) { return 3 * f + static_cast<std::size_t>(k); };
-  std::map<long long, std::vector<std::size_t>> sides;  // edge -> the corners (of its start) of its faces
-  for (std::size_t f = 0; f < faces; ++f)
-    for (int k = 0; k < 3; ++k) sides[detail::edge_key(mesh.F[f][k], mesh.F[f][(k + 1) % 3])].push_back(corner(f, k));
+  const std::vector<int> opposite = opposite_sides(mesh);
   detail::UnionFind fans(3 * faces);
   auto corner_at = [&](std::size_t f, int v) {
     const Face& t = mesh.F[f];
     return corner(f, t[0] == v ? 0 : (t[1] == v ? 1 : 2));
   };
-  for (const auto& [key, list] : sides) {
-    if (list.size() != 2) continue;
-    const std::size_t f = list[0] / 3, g = list[1] / 3;
-    const int a = mesh.F[f][list[0] % 3], b = mesh.F[f][(list[0] % 3 + 1) % 3];
+  for (std::size_t side = 0; side < opposite.size(); ++side) {
+    if (opposite[side] < 0 || static_cast<std::size_t>(opposite[side]) < side) continue;  // each edge once
+    const std::size_t f = side / 3, g = static_cast<std::size_t>(opposite[side]) / 3;
+    const int a = mesh.F[f][side % 3], b = mesh.F[f][(side % 3 + 1) % 3];
     fans.unite(corner_at(f, a), corner_at(g, a));
     fans.unite(corner_at(f, b), corner_at(g, b));
   }

@@ -1,21 +1,17 @@
 // Seam duplicates: an imported asset cut along its UV seams has each seam vertex twice, at exactly the
 // same position, each copy on the boundary of its island. Only such boundary pairs are welded.
 #include <algorithm>
-#include <map>
 
-#include "detail/edge_key.h"
 #include "work_mesh.h"
 
 namespace meshmorph::repair {
 
 void weld_seams(WorkMesh& mesh, RepairReport& report) {
-  std::map<long long, int> edge_faces;
-  for (const Face& t : mesh.F)
-    for (int k = 0; k < 3; ++k) ++edge_faces[detail::edge_key(t[k], t[(k + 1) % 3])];
+  const std::vector<int> opposite = opposite_sides(mesh);
   std::vector<char> on_boundary(mesh.V.size(), 0);
-  for (const Face& t : mesh.F)
+  for (std::size_t f = 0; f < mesh.F.size(); ++f)
     for (int k = 0; k < 3; ++k)
-      if (edge_faces[detail::edge_key(t[k], t[(k + 1) % 3])] == 1) on_boundary[t[k]] = on_boundary[t[(k + 1) % 3]] = 1;
+      if (opposite[3 * f + k] == kBoundarySide) on_boundary[mesh.F[f][k]] = on_boundary[mesh.F[f][(k + 1) % 3]] = 1;
 
   std::vector<int> order;
   for (int v = 0; v < static_cast<int>(mesh.V.size()); ++v)

@@ -1,6 +1,9 @@
 #include "work_mesh.h"
 
 #include <algorithm>
+#include <utility>
+
+#include "detail/edge_key.h"
 
 namespace meshmorph::repair {
 
@@ -14,6 +17,28 @@ void WorkMesh::remove_faces(const std::vector<char>& drop) {
   }
   F.resize(kept);
   filled.resize(kept);
+}
+
+std::vector<int> opposite_sides(const WorkMesh& mesh) {
+  std::vector<std::pair<long long, int>> sides;
+  sides.reserve(3 * mesh.F.size());
+  for (std::size_t f = 0; f < mesh.F.size(); ++f)
+    for (int k = 0; k < 3; ++k)
+      sides.emplace_back(detail::edge_key(mesh.F[f][k], mesh.F[f][(k + 1) % 3]), static_cast<int>(3 * f) + k);
+  std::sort(sides.begin(), sides.end());
+  std::vector<int> opposite(sides.size(), kBoundarySide);
+  for (std::size_t begin = 0; begin < sides.size();) {
+    std::size_t end = begin + 1;
+    while (end < sides.size() && sides[end].first == sides[begin].first) ++end;
+    if (end - begin == 2) {
+      opposite[sides[begin].second] = sides[begin + 1].second;
+      opposite[sides[begin + 1].second] = sides[begin].second;
+    } else if (end - begin > 2) {
+      for (std::size_t k = begin; k < end; ++k) opposite[sides[k].second] = kCrowdedSide;
+    }
+    begin = end;
+  }
+  return opposite;
 }
 
 bool is_zero_area(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {

@@ -37,6 +37,12 @@ struct WorkMesh {
   void remove_faces(const std::vector<char>& drop);
 };
 
+// Per face side s = 3 f + k (the edge from corner k to corner k + 1 of face f): the side of the other
+// face on that edge when the edge has exactly two faces, kBoundarySide when it has one, kCrowdedSide
+// when more (a non-manifold edge). One sort of the sides, no map: repairs run on every morph input.
+constexpr int kBoundarySide = -1, kCrowdedSide = -2;
+std::vector<int> opposite_sides(const WorkMesh& mesh);
+
 // Twice the area is at most 1e-12 times the longest edge squared: validation's zero-area test.
 bool is_zero_area(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
