@@ -82,8 +82,8 @@ def test_morph_can_be_cancelled_and_rejects_bad_input(meshes, data_dir):
     with pytest.raises(api.InvalidPairsError, match="target vertex 99999 does not exist"):
         api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, [(0, 99999, "nose")])
     V, F = grid_disk(4)
-    with pytest.raises(api.InvalidMeshError, match="source: unsupported mesh"):
-        api.morph(V, np.vstack([F, F[:1]]), V, F, [(0, 0)])
+    with pytest.raises(api.InvalidMeshError, match="source: unsupported mesh"):  # without the repairs
+        api.morph(V, np.vstack([F, F[:1]]), V, F, [(0, 0)], repair="none")
 
 
 def test_cli_morph_writes_the_outputs(tmp_path, data_dir):

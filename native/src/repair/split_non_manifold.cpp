@@ -24,29 +24,46 @@ void split_non_manifold_vertices(WorkMesh& mesh, RepairReport& report) {
     fans.unite(corner_at(f, a), corner_at(g, a));
     fans.unite(corner_at(f, b), corner_at(g, b));
   }
-  // Per vertex, its fans in the order of their first face: the first keeps the vertex.
+  // Per vertex, its fans: the one with the most corners keeps the vertex (so that a pair picked on it
+  // stays on the main surface), the others get copies.
   std::vector<std::pair<int, std::size_t>> vertex_corner;  // (vertex, corner), by face order
   for (std::size_t f = 0; f < faces; ++f)
     for (int k = 0; k < 3; ++k) vertex_corner.emplace_back(mesh.F[f][k], corner(f, k));
   std::stable_sort(vertex_corner.begin(), vertex_corner.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
+  struct Fan {
+    std::size_t root;
+    std::size_t corners;
+    int vertex;
+  };
+  std::vector<Fan> fan_of;
   for (std::size_t begin = 0; begin < vertex_corner.size();) {
     std::size_t end = begin;
     const int v = vertex_corner[begin].first;
     while (end < vertex_corner.size() && vertex_corner[end].first == v) ++end;
-    std::vector<std::pair<std::size_t, int>> fan_vertex;  // (fan root, its vertex)
+    fan_of.clear();
     for (std::size_t k = begin; k < end; ++k) {
-      const std::size_t c = vertex_corner[k].second, root = fans.find(c);
-      auto it = std::find_if(fan_vertex.begin(), fan_vertex.end(), [&](const auto& p) { return p.first == root; });
-      if (it == fan_vertex.end()) {
-        const int copy = fan_vertex.empty() ? v : mesh.add_vertex(mesh.V[v], v < mesh.inputs ? v : mesh.origin[v - mesh.inputs]);
-        fan_vertex.emplace_back(root, copy);
-        it = fan_vertex.end() - 1;
-        if (copy != v) ++report.added_vertex_copies;
-      }
-      mesh.F[c / 3][c % 3] = it->second;
+      const std::size_t root = fans.find(vertex_corner[k].second);
+      auto it = std::find_if(fan_of.begin(), fan_of.end(), [&](const Fan& fan) { return fan.root == root; });
+      if (it == fan_of.end()) fan_of.push_back({root, 0, -1}), it = fan_of.end() - 1;
+      ++it->corners;
     }
-    if (fan_vertex.size() > 1) ++report.split_vertices;
+    if (fan_of.size() > 1) {
+      ++report.split_vertices;
+      const auto largest = std::max_element(fan_of.begin(), fan_of.end(),
+                                            [](const Fan& a, const Fan& b) { return a.corners < b.corners; });
+      const int input = v < mesh.inputs ? v : mesh.origin[static_cast<std::size_t>(v - mesh.inputs)];
+      for (auto it = fan_of.begin(); it != fan_of.end(); ++it) {
+        it->vertex = it == largest ? v : mesh.add_vertex(mesh.V[v], input);
+        if (it != largest) ++report.added_vertex_copies;
+      }
+      for (std::size_t k = begin; k < end; ++k) {
+        const std::size_t c = vertex_corner[k].second, root = fans.find(c);
+        mesh.F[c / 3][c % 3] = std::find_if(fan_of.begin(), fan_of.end(), [&](const Fan& fan) {
+                                 return fan.root == root;
+                               })->vertex;
+      }
+    }
     begin = end;
   }
 }
