@@ -250,7 +250,10 @@ def test_unsupported_meshes_are_error_reports():
                                        (0, 1, 1), (2, 0, 0)],
                        [(0, 3, 2, 1), (4, 5, 6, 7), (0, 1, 5, 4), (1, 2, 6, 5), (2, 3, 7, 6), (3, 0, 4, 7), (1, 8, 5)])
     set_up(cube, cow, pairs)
+    settings = bpy.context.scene.meshmorph
+    settings.repair = "NONE"  # the safe repairs split the fin off (test_repair.py); as it is, it is refused
     expect_error("finned cube: unsupported mesh")
+    settings.repair = "SAFE"
 
     bpy.ops.mesh.primitive_ico_sphere_add(subdivisions=3)
     holes = bpy.context.active_object

@@ -18,7 +18,7 @@ bl_info = {
 
 # The add-on's modules, registered in this order (unregistered in reverse). Each has register() and
 # unregister(). properties comes first: the others refer to its property groups.
-MODULES = ("properties", "operators", "pairs_ops", "pick", "markers", "panel", "bake")
+MODULES = ("properties", "operators", "pairs_ops", "pick", "markers", "panel", "bake", "make_morphable")
 
 
 def _modules():

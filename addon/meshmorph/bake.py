@@ -51,6 +51,7 @@ class BakeJob:
     messages: list = field(default_factory=list)  # (level, text) for self.report
     method: str = "thesis"  # api.morph's method
     tolerance_percent: float = 0.25
+    repair: str = "safe"  # api.morph's repair
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
@@ -129,7 +130,8 @@ def prepare(context, check_frames=True):
     else:
         matrix = source.matrix_world.copy()
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
-                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance)
+                   settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
+                   settings.repair.lower().replace("_", "-"))
 
 
 def _named(message, job):
@@ -145,7 +147,8 @@ def run(job, progress=None):
     api = _load_api()
     try:
         return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent)
+                         progress=progress, method=job.method, tolerance_percent=job.tolerance_percent,
+                         repair=job.repair)
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
@@ -160,6 +163,9 @@ def finish(context, job, result):
                         "while baking")
     obj = bake_result.build_result(context, source, target, result["faces"], result["source"], result["target"],
                                    job.matrix, job.frame_start, job.frame_end)
+    # What the repairs did, named by object ("Suzanne: morphing the largest of its 3 pieces; ...").
+    for side, name in (("source", job.source_name), ("target", job.target_name), ("result", obj.name)):
+        job.messages.extend(("INFO", f"{name}: {note}") for note in result["report"].get("notes", {}).get(side, []))
     metamesh = result["report"]["metamesh"]
     job.messages.append(("INFO", f"{obj.name}: {metamesh['vertices']} vertices, {metamesh['faces']} triangles, "
                                  f"{result['report']['seconds']['total']:.1f} s"))
@@ -356,6 +362,7 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         layout.prop(settings, "space")
         layout.prop(settings, "use_modifiers")
         layout.prop(settings, "method")
+        layout.prop(settings, "repair")
         if settings.method == "COMMON":
             layout.prop(settings, "tolerance")
         row = layout.row(align=True)
@@ -363,6 +370,7 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         row.enabled = not is_running()
         row.operator(MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA", text="Baking..." if is_running() else None)
         layout.operator(MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
+        layout.operator("meshmorph.make_morphable", icon="MODIFIER")
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
             layout.prop(obj, bake_result.CONTROL_PATH, text="Morph", slider=True)

@@ -60,6 +60,15 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
     tolerance: FloatProperty(
         name="Tolerance", default=0.25, min=0.01, max=5.0, precision=2, subtype="PERCENTAGE",
         description="Common Triangulation: the largest distance of the result from each input, in % of its size")
+    repair: EnumProperty(
+        name="Repair",
+        items=(("SAFE", "Safe", "Repair what is lossless before morphing: weld seam duplicates, remove zero-area "
+                                "faces, split non-manifold vertices, morph the largest piece, turn inside-out "
+                                "meshes outward"),
+               ("FILL_HOLES", "Fill Holes", "The safe repairs, and fill holes so that both meshes become closed "
+                                            "(or disk-like); faces filled at both ends are left out of the result"),
+               ("NONE", "None", "Morph the meshes as they are; anything unsupported is refused")),
+        default="SAFE")
     show_markers: BoolProperty(name="Show Markers", default=True,
                                description="Draw numbered pair markers and their links in the viewport")
 
