@@ -79,3 +79,26 @@ def test_morph_fills_holes_on_request(meshes):
     result = api.morph(cow.vertices, F, tri.vertices, tri.faces, PAIRS, repair="fill-holes")
     assert any("filled 3 of its 3 holes" in note for note in result["report"]["notes"]["source"])
     assert result["report"]["repair"]["source"]["holes_filled"] == 3
+
+
+def test_cli_repairs_and_says_so(tmp_path, meshes):
+    import os
+    import subprocess
+
+    cli = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
+    cow, tri = meshes
+    inside_out = tmp_path / "inside_out.off"
+    api.write_mesh(inside_out, cow.vertices, cow.faces[:, [0, 2, 1]])
+    target = tmp_path / "tri.off"
+    api.write_mesh(target, tri.vertices, tri.faces)
+    pairs = ROOT / "examples" / "cow_triceratops.json"
+    done = subprocess.run([cli, "morph", inside_out, target, "--pairs", pairs, "--out", tmp_path / "out"],
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert f"{inside_out}: the faces pointed inward" in done.stdout, done.stdout
+    report = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert any("inside out" in note for note in report["notes"]["source"])
+    refused = subprocess.run([cli, "morph", inside_out, target, "--pairs", pairs, "--out", tmp_path / "out",
+                              "--repair", "all"], capture_output=True, text=True)
+    assert refused.returncode == 2 and len(refused.stderr.strip().splitlines()) == 1
+    assert "--repair must be none, safe or fill-holes" in refused.stderr
