@@ -149,6 +149,14 @@ def test_seam_duplicates_bake():
     pairs = [(copies.get(s, s), t, name) for s, t, name in extreme_pairs(seams, target)]
     assert any(s >= len(V) for s, _, _ in pairs), pairs
     bake_with_note(seams, target, pairs, f"welded {len(copies)} duplicate vertices")
+    # Stage previews of the repaired mesh mark the pairs on its map (the map is in the repaired numbering,
+    # with each vertex's input index). A pair given on a welded copy is not marked there (known gap: the
+    # stage names only the survivor's index).
+    from meshmorph import stages
+    collection, _ = stages.make_previews(bpy.context)
+    markers = collection.objects[f"{seams.name} map pairs"]
+    on_survivors = sum(1 for s, _, _ in pairs if s < len(V))
+    assert on_survivors > 0 and len(markers.data.vertices) == 6 * on_survivors, (len(markers.data.vertices), pairs)
 
 
 def test_one_zero_area_face_bakes():

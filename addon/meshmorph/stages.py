@@ -28,7 +28,8 @@ def compute_stages(job):
     api = bake._load_api()
     try:
         return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         stages=True, progress=bake._print_progress if bpy.app.background else None)["stages"]
+                         stages=True, progress=bake._print_progress if bpy.app.background else None,
+                         repair=job.repair)["stages"]
     except (api.Error, ValueError) as error:
         raise bake.BakeError(bake._named(str(error), job)) from error
 
@@ -87,14 +88,15 @@ def make_previews(context):
             if data is None:
                 continue
             vertices = np.asarray(data["vertices"], dtype=np.float64)
+            # The input vertex of each stage vertex: on the simplified mesh, and on the maps of a repaired input.
+            where = {int(i): n for n, i in enumerate(data["original_index"])} if "original_index" in data else None
             if stage == "simplified":
                 # Its vertices sit at input positions, so the pairs are marked where they are on the input
                 # (the library's simplification need not keep the pair vertices).
                 fit = _fitting(vertices)
                 vertices, marked = fit(vertices), fit(inputs[side][features])
-                where = {int(i): n for n, i in enumerate(data["original_index"])}
             else:
-                marked = vertices[features]
+                marked = vertices[features if where is None else [where[i] for i in features if i in where]]
             location = (right + SPACING * (k + 1), 0.0, -SPACING * row)
             title = f"{obj.name} {stage}"
             preview = _preview(collection, title, vertices, data["faces"], location, COLORS[side], source, target)
@@ -103,7 +105,7 @@ def make_previews(context):
             markers.parent = preview
             markers.location = (0.0, 0.0, 0.0)
             group = preview.vertex_groups.new(name="meshmorph pairs")
-            if stage == "simplified":
+            if where is not None:
                 group.add([where[i] for i in features if i in where], 1.0, "REPLACE")
             else:
                 group.add(features.tolist(), 1.0, "REPLACE")

@@ -48,6 +48,7 @@ MatrixX3d MorphResult::at(double t) const { return ((1.0 - t) * source + t * tar
 MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
                   const std::vector<FeaturePair>& pairs, const MorphOptions& options) {
   if (options.repair.any()) {  // input preparation: repaired inputs are morphed with the repairs off
+    if (options.progress && !options.progress(0.0, "repair")) throw CancelledError("the morph was cancelled");
     const RepairedInputs repaired = repair_inputs(Vs, Fs, Vt, Ft, pairs, options.repair);
     if (repaired.changed) {
       MorphOptions unrepaired = options;

@@ -130,9 +130,14 @@ MorphResult morph_repaired(const RepairedInputs& inputs, Eigen::Index source_ver
     r["metamesh"]["faces"] = result.F.rows();
     r["metamesh"]["vertices"] = result.source.rows();
   }
+  // The stages are of the repaired meshes: each says which input vertex every vertex of it is.
   for (MorphStage& stage : result.stages) {
+    if (stage.name.rfind("common", 0) == 0) continue;
     const RepairedMesh& mesh = stage.name.rfind("source", 0) == 0 ? inputs.source : inputs.target;
-    for (int& i : stage.index) i = mesh.input_vertex[static_cast<std::size_t>(i)];
+    if (stage.index.empty())
+      stage.index = mesh.input_vertex;  // a map: in the repaired mesh's order
+    else
+      for (int& i : stage.index) i = mesh.input_vertex[static_cast<std::size_t>(i)];
   }
   return result;
 }

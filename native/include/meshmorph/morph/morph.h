@@ -48,7 +48,8 @@ struct MorphOptions {
 // *_simplified: the simplified mesh the sphere map started from, in the input's coordinates, with
 //   index[i] the input index of its vertex i (absent on the disk, which is mapped unsimplified);
 // *_map: the parameterization before alignment, *_aligned: after it (kThesis only); both in the
-//   input's vertex order and faces (index empty).
+//   input's vertex order and faces (index empty); when MorphOptions::repair changed an input, its maps are
+//   of the repaired mesh and index[i] is the input index of vertex i (-1 for a hole-filling vertex).
 struct MorphStage {
   std::string name;
   TriangleMesh mesh;
