@@ -171,6 +171,20 @@ def test_one_zero_area_face_bakes():
     bake_with_note(flat, target, extreme_pairs(flat, target), "zero-area")
 
 
+def test_cow_with_three_holes_bakes_with_holes_filled():
+    import json
+    import pathlib
+
+    cow = api.read_mesh(support.DATA_DIR / "cow.off")
+    tri = api.read_mesh(support.DATA_DIR / "triceratops.off")
+    holed = mesh_object("Holed Cow", cow.vertices, cow.faces[~np.isin(cow.faces, [0, 1000, 2000]).any(axis=1)])
+    target = mesh_object("triceratops", tri.vertices, tri.faces)
+    example = pathlib.Path(__file__).resolve().parents[1] / "examples" / "cow_triceratops.json"
+    pairs = [(p["source"], p["target"], p["name"]) for p in json.loads(example.read_text())["pairs"]]
+    result = bake_with_note(holed, target, pairs, "filled 3 of its 3 holes", repair="FILL_HOLES")
+    assert result["report"]["repair"]["dropped_faces"] == 0  # the triceratops has no hole
+
+
 def test_make_morphable_repairs_a_copy_and_leaves_the_original():
     if True:
         monkey = suzanne()
