@@ -2,7 +2,7 @@
 
     blender -b --factory-startup --python-exit-code 1 --python addon/meshmorph/batch.py -- \\
         --source S --target T --pairs P.json --out OUT.blend \\
-        [--frame-start A --frame-end B] [--space world|object] [--up y|z] [--blend IN.blend]
+        [--frame-start A --frame-end B] [--space world|object] [--up y|z] [--repair none|safe|fill-holes] [--blend IN.blend]
 
 S and T are mesh files (.off .obj .ply .stl, read with meshmorph.api.read_mesh) or names of mesh
 objects in the opened .blend (`blender -b IN.blend --python ...` or --blend IN.blend). A file becomes
@@ -44,6 +44,7 @@ def parse_arguments(argv):
     parser.add_argument("--frame-end", type=int)
     parser.add_argument("--space", choices=("world", "object"), default="world")
     parser.add_argument("--up", choices=("y", "z"), default="y")
+    parser.add_argument("--repair", choices=("none", "safe", "fill-holes"), default="safe")
     parser.add_argument("--blend")
     args = parser.parse_args(argv)
     if not args.out.endswith(".blend"):
@@ -129,6 +130,7 @@ def run(argv, context=None):
     if args.frame_end is not None:
         settings.frame_end = args.frame_end
     settings.space = args.space.upper()
+    settings.repair = args.repair.upper().replace("-", "_")
     if not bpy.data.filepath:
         context.scene.frame_start, context.scene.frame_end = settings.frame_start, settings.frame_end
 
