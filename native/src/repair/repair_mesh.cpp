@@ -20,11 +20,14 @@ void write_notes(RepairReport& r, const RepairOptions& options) {
                     " along seams (boundary vertices at exactly the position of another)");
   if (r.removed_repeated_faces)
     notes.push_back("removed " + count(r.removed_repeated_faces, "face", "faces") + " with a repeated corner");
-  if (r.collapsed_edges || r.flipped_edges)
-    notes.push_back(detail::concat("removed zero-area and needle faces: ",
-                                   count(r.collapsed_edges, "edge", "edges"), " collapsed (",
-                                   count(r.removed_degenerate_faces, "face", "faces"), " fewer), ",
-                                   count(r.flipped_edges, "edge", "edges"), " flipped"));
+  if (r.collapsed_edges || r.flipped_edges) {
+    std::string how;
+    if (r.collapsed_edges)
+      how = count(r.collapsed_edges, "edge", "edges") + " collapsed (" +
+            count(r.removed_degenerate_faces, "face", "faces") + " fewer)";
+    if (r.flipped_edges) how += (how.empty() ? "" : ", ") + count(r.flipped_edges, "edge", "edges") + " flipped";
+    notes.push_back("removed zero-area and needle faces: " + how);
+  }
   if (r.degenerate_faces_left)
     notes.push_back(count(r.degenerate_faces_left, "zero-area face", "zero-area faces") +
                     " could not be collapsed without breaking the surface");
