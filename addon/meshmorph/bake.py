@@ -56,6 +56,7 @@ class BakeJob:
     interpolation: str = "arap"  # api.interpolate's method
     in_betweens: int = 8  # shape keys between Basis and Target
     surfaces: dict = field(default_factory=dict)  # 'source', 'target': surface_data.Surface
+    repair: str = "safe"  # api.morph's repair
 
 
 def _mesh_arrays(obj, context, use_modifiers, messages):
@@ -137,7 +138,7 @@ def prepare(context, check_frames=True):
     return BakeJob(source.name, target.name, Vs, Fs, Vt, Ft, pairs, settings.space, matrix,
                    settings.frame_start, settings.frame_end, messages, settings.method.lower(), settings.tolerance,
                    settings.interpolation.lower(), settings.in_betweens,
-                   {"source": source_surface, "target": target_surface})
+                   {"source": source_surface, "target": target_surface}, settings.repair.lower().replace("_", "-"))
 
 
 def _named(message, job):
@@ -161,7 +162,8 @@ def run(job, progress=None):
     morph_progress = None if progress is None else lambda f, stage: progress(MORPH_SHARE * f, stage)
     try:
         result = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                           progress=morph_progress, method=job.method, tolerance_percent=job.tolerance_percent)
+                           progress=morph_progress, method=job.method, tolerance_percent=job.tolerance_percent,
+                           repair=job.repair)
         ts = [i / (job.in_betweens + 1) for i in range(1, job.in_betweens + 1)]
         started = time.perf_counter()
         stage = f"{job.interpolation} in-betweens"
@@ -198,6 +200,9 @@ def finish(context, job, result):
         result["report"]["carried"], carried, warnings = apply_to_result(
             obj, job.surfaces, result["carried"], {"source": job.source_name, "target": job.target_name})
         job.messages.extend(warnings)
+    # What the repairs did, named by object ("Suzanne: morphing the largest of its 3 pieces; ...").
+    for side, name in (("source", job.source_name), ("target", job.target_name), ("result", obj.name)):
+        job.messages.extend(("INFO", f"{name}: {note}") for note in result["report"].get("notes", {}).get(side, []))
     metamesh, seconds = result["report"]["metamesh"], result["report"]["seconds"]
     between = (f", {job.in_betweens} {'ARAP' if job.interpolation == 'arap' else 'linear'} in-betweens "
                f"({seconds.get('in_betweens', 0.0):.1f} s)") if job.in_betweens else ", linear (no in-betweens)"

@@ -24,6 +24,7 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         layout.prop(settings, "space")
         layout.prop(settings, "use_modifiers")
         layout.prop(settings, "method")
+        layout.prop(settings, "repair")
         if settings.method == "COMMON":
             layout.prop(settings, "tolerance")
         layout.prop(settings, "interpolation")
@@ -34,6 +35,7 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         row.operator(bake_operators.MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA",
                      text="Baking..." if bake.is_running() else None)
         layout.operator(bake_operators.MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
+        layout.operator("meshmorph.make_morphable", icon="MODIFIER")
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:
             layout.prop(obj, bake_result.CONTROL_PATH, text="Morph", slider=True)

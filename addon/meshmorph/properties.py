@@ -71,6 +71,15 @@ class MESHMORPH_PG_scene(bpy.types.PropertyGroup):
         name="In-betweens", default=8, min=0, max=64,
         description="Shape keys between Basis and Target, chained so the morph control plays the chosen "
                     "interpolation's path; 0 gives Target alone, a linear morph")
+    repair: EnumProperty(
+        name="Repair",
+        items=(("SAFE", "Safe", "Repair what is lossless before morphing: weld seam duplicates, remove zero-area "
+                                "faces, split non-manifold vertices, morph the largest piece, turn inside-out "
+                                "meshes outward"),
+               ("FILL_HOLES", "Fill Holes", "The safe repairs, and fill holes so that both meshes become closed "
+                                            "(or disk-like); faces filled at both ends are left out of the result"),
+               ("NONE", "None", "Morph the meshes as they are; anything unsupported is refused")),
+        default="SAFE")
     show_markers: BoolProperty(name="Show Markers", default=True,
                                description="Draw numbered pair markers and their links in the viewport")
 

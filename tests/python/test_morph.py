@@ -43,7 +43,8 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
     assert r["parameterization"]["source"]["flipped_faces"] == 0
     assert r["approximation"]["target_hausdorff_percent"] < 1e-6  # t = 1 is the target surface
     assert 0 < r["approximation"]["source_hausdorff_percent"] <= r["metamesh"]["max_error_percent"] + 1e-9 <= 0.5
-    assert [s for _, s in stages][0] == "validate" and stages[-1] == (1.0, "done")
+    # The repairs come first (a clean mesh is left as it is), then validation.
+    assert [s for _, s in stages][:2] == ["repair", "validate"] and stages[-1] == (1.0, "done")
     assert [f for f, _ in stages] == sorted(f for f, _ in stages)
 
 
@@ -85,8 +86,8 @@ def test_morph_can_be_cancelled_and_rejects_bad_input(meshes, data_dir):
     with pytest.raises(api.InvalidPairsError, match="target vertex 99999 does not exist"):
         api.morph(cow.vertices, cow.faces, tri.vertices, tri.faces, [(0, 99999, "nose")])
     V, F = grid_disk(4)
-    with pytest.raises(api.InvalidMeshError, match="source: unsupported mesh"):
-        api.morph(V, np.vstack([F, F[:1]]), V, F, [(0, 0)])
+    with pytest.raises(api.InvalidMeshError, match="source: unsupported mesh"):  # without the repairs
+        api.morph(V, np.vstack([F, F[:1]]), V, F, [(0, 0)], repair="none")
 
 
 def test_cli_morph_writes_the_outputs(tmp_path, data_dir):
