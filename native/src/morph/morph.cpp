@@ -85,9 +85,15 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     if (repaired.changed) {
       MorphOptions unrepaired = options;
       unrepaired.repair = parse_repair_level("none");
-      return morph_repaired(repaired, Vs.rows(), Fs.rows(), Vt.rows(), Ft.rows(), [&](const RepairedInputs& in) {
+      MorphResult result = morph_repaired(repaired, Vs.rows(), Fs.rows(), Vt.rows(), Ft.rows(),
+                                          [&](const RepairedInputs& in) {
         return morph(in.source.V, in.source.F, in.target.V, in.target.F, in.pairs, unrepaired);
       });
+      // The locations are on the repaired meshes' faces (and faces may have been dropped since): found
+      // again on the faces given, so that they index what the caller has.
+      result.on_source = closest_points(result.source, Vs, Fs);
+      result.on_target = closest_points(result.target, Vt, Ft);
+      return result;
     }
   }
   const auto start = Clock::now();
