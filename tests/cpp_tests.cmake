@@ -20,6 +20,8 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/pseudo_metamesh.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/metamesh/surface_distance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/morph_disk.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/coarse_meshes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/determinism.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/correspond/common_triangulation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity_json.cpp
@@ -33,3 +35,15 @@ target_compile_options(meshmorph_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
   MESHMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(meshmorph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Long tests, run by label ("ctest -L long"): cancelling a ~46,000-vertex morph at 20 moments.
+add_executable(meshmorph_long_tests
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_factory.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/cancel_morph.cpp
+)
+target_include_directories(meshmorph_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(meshmorph_long_tests PRIVATE meshmorph_core GTest::gtest_main)
+target_compile_options(meshmorph_long_tests PRIVATE -Wall -Wextra)
+target_compile_definitions(meshmorph_long_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
+  MESHMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(meshmorph_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1800 LABELS long)

@@ -184,7 +184,9 @@ def unexpected(context, error):
 
 
 _RUNNING = set()  # the modal bakes in progress (one at a time)
-ABANDON_AFTER_SECONDS = 1.0  # after Esc, how long the modal bake waits for the library to stop
+# After Esc, how long the modal bake waits for the library to stop; it polls the progress callback
+# inside every long loop and stops within 0.5 s (tests/morph/cancel_morph.cpp), so this is a fallback.
+ABANDON_AFTER_SECONDS = 1.0
 
 
 def is_running():
@@ -192,8 +194,14 @@ def is_running():
     return bool(_RUNNING)
 
 
+_printed_stage = [None]
+
+
 def _print_progress(fraction, stage):
-    print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
+    # The library calls this from inside its long loops (every few ms): print each stage once.
+    if stage != _printed_stage[0]:
+        _printed_stage[0] = stage
+        print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
     return True
 
 
@@ -289,8 +297,8 @@ class MESHMORPH_OT_bake(bpy.types.Operator):
             return {"RUNNING_MODAL"}
         if self._worker.is_alive():
             if self._cancel.is_set() and time.monotonic() - self._cancelled_at > ABANDON_AFTER_SECONDS:
-                # The library looks for a cancel between its stages only; rather than keep the user waiting
-                # for a long stage, leave the worker to stop at the next one and drop whatever it returns.
+                # The library should have stopped by now; rather than keep the user waiting, leave the
+                # worker to end in the background and drop whatever it returns.
                 self._end(context)
                 self.report({"WARNING"}, f"{self._job.source_name}: bake cancelled; nothing was created "
                                          "(the library ends its current stage in the background)")

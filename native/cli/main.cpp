@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
   } catch (const meshmorph::InvalidMeshError& e) {
     std::cerr << "meshmorph: " << e.what() << '\n';
     return kInvalidMesh;
+  } catch (const meshmorph::Error& e) {
+    // A stage that could not finish within its stated bounds (a cap, a map that folded): not a bug.
+    std::cerr << "meshmorph: " << e.what() << '\n';
+    return kInternalError;
   } catch (const std::filesystem::filesystem_error& e) {
     // A path the user gave that the system refuses (too long, no permission): a file problem.
     const std::string path = e.path1().empty() ? std::string() : e.path1().string() + ": ";

@@ -170,3 +170,30 @@ def test_cli_writes_arap_frames(tmp_path, data_dir):
     linear = 0.5 * (source.vertices + target.vertices)
     assert np.abs(frames[1] - linear).max() > 1e-3  # not the blend
     assert json.loads((out / "report.json").read_text())["interpolation"] == "arap"
+
+
+def without_timings(value):
+    """The report with every timing ("seconds" keys, at any depth) left out."""
+    if isinstance(value, dict):
+        return {k: without_timings(v) for k, v in value.items() if k != "seconds" and not k.startswith("seconds_")}
+    if isinstance(value, list):
+        return [without_timings(v) for v in value]
+    return value
+
+
+def test_cli_morph_writes_the_same_bytes_twice(tmp_path, data_dir):
+    """Determinism (issue 12): the same morph twice writes byte-identical meshes and frames, and the same
+    report but for its timings."""
+    written = []
+    for run in ("a", "b"):
+        out = tmp_path / run
+        done = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
+                               "--out", out, "--frames", "2"], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        report = without_timings(json.loads((out / "report.json").read_text()))
+        files = {p.name: p.read_bytes() for p in sorted(out.iterdir()) if p.suffix == ".obj"}
+        written.append((files, report))
+    assert set(written[0][0]) == {"metamesh_source.obj", "metamesh_target.obj", "frame_0000.obj", "frame_0001.obj"}
+    for name, data in written[0][0].items():
+        assert data == written[1][0][name], name
+    assert written[0][1] == written[1][1]

@@ -8,6 +8,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "detail/cancel_check.h"
 #include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "meshmorph/error.h"
@@ -174,13 +175,16 @@ Vec3 barycentric(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& q, War
 }
 
 std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
-                                        WarpDomain domain) {
+                                        WarpDomain domain, const std::function<bool()>& keep_going) {
+  const detail::CancelCheck cancel(keep_going, "metamesh");
   const PointLocator locator(S, F, domain);
   std::vector<SurfacePoint> out(static_cast<std::size_t>(Q.rows()));
   // Each block walks from the face of the point before: points in a row are often neighbours.
   detail::parallel_blocks(out.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
+    for (std::size_t i = begin; i < end; ++i) {
+      if ((i & 255) == 0) cancel();
       out[i] = locator.locate(Q.row(static_cast<Eigen::Index>(i)).transpose(), i > begin ? out[i - 1].face : -1);
+    }
   });
   return out;
 }

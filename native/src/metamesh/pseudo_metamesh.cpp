@@ -67,6 +67,7 @@ void insert_source_rim(MetameshRefinement& mesh, const VerticesRef& St, const Fa
 void split_until_one_vertex_each(MetameshRefinement& mesh, Eigen::Index source_vertices, int max_depth,
                                  PseudoMetamesh& out) {
   for (std::size_t f = 0; f < mesh.faces().size(); ++f) {
+    if ((f & 1023) == 0) mesh.poll_cancel();
     const auto& face = mesh.faces()[f];
     if (!face.alive) continue;
     const auto held = std::count_if(face.points.begin(), face.points.end(), [&](int p) { return p < source_vertices; });
@@ -127,7 +128,10 @@ class ErrorRefinement {
       const std::size_t end = mesh.faces().size();
       locate_new_vertices(mesh);
       std::vector<Verdict> verdicts(end - first);
-      detail::parallel_for(verdicts.size(), [&](std::size_t i) { verdicts[i] = check(first + i, mesh); });
+      detail::parallel_for(verdicts.size(), [&](std::size_t i) {
+        if ((i & 255) == 0) mesh.poll_cancel();
+        verdicts[i] = check(first + i, mesh);
+      });
       for (std::size_t i = 0; i < verdicts.size(); ++i) apply(first + i, verdicts[i], mesh, out);
       first = end;
     }
@@ -141,6 +145,7 @@ class ErrorRefinement {
     // Vertices made one after the other are mostly close: each block walks from the one before.
     detail::parallel_blocks(n - known, [&](std::size_t begin, std::size_t end) {
       for (std::size_t v = known + begin; v < known + end; ++v) {
+        if ((v & 255) == 0) mesh.poll_cancel();
         const int hint = v > known + begin ? on_source_point_[v - 1].face : -1;
         on_source_point_[v] = on_source_.locate(mesh.param()[v], mesh.on_boundary(static_cast<int>(v)), hint);
         position_[v] = on_source_.position(on_source_point_[v]);
@@ -247,36 +252,46 @@ class ErrorRefinement {
 // vertices, and two more levels bring them within the tolerance (dino -> camel: 0.65 % -> 0.45 %).
 constexpr int kErrorDepthAllowance = 2;
 
+std::size_t metamesh_vertex_cap(const MetameshOptions& options, std::size_t ns, std::size_t nt) {
+  return options.max_vertices > 0 ? options.max_vertices : 4 * (ns + nt) + 20000;
+}
+
 PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ss,
                                      const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& St,
                                      WarpDomain domain, const MetameshOptions& options) {
-  const bool refine_by_error = options.max_error_percent > 0;  const SourceLookup on_source(Vs, Fs, Ss, St, Ft, domain);
+  const detail::CancelCheck cancel(options.keep_going, "metamesh");
+  const bool refine_by_error = options.max_error_percent > 0;
+  const SourceLookup on_source(Vs, Fs, Ss, St, Ft, domain);
   // Without error-driven refinement only the source's vertices are held (the thesis's construction).
   const SourceSamples samples = source_samples(Vs, Fs, Ss, domain, on_source, refine_by_error);
-  MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);  PseudoMetamesh out;
+  cancel();
+  MetameshRefinement mesh(St, Vt, Ft, samples.Q, domain);
+  mesh.set_limits(metamesh_vertex_cap(options, static_cast<std::size_t>(Vs.rows()), static_cast<std::size_t>(Vt.rows())),
+                  &cancel);
+  PseudoMetamesh out;
   if (domain == WarpDomain::kDisk) insert_source_rim(mesh, St, Ft, Ss, Fs, on_source);
 
   // Each sample into the target face that holds it.
   std::vector<std::size_t> live;  // the rim's fans replaced some of the target's faces
   for (std::size_t f = 0; f < mesh.faces().size(); ++f)
     if (mesh.faces()[f].alive) live.push_back(f);
-  const std::vector<SurfacePoint> located = locate_points(to_matrix(mesh.param()), mesh.live_faces(), samples.Q, domain);
+  const std::vector<SurfacePoint> located = locate_points(to_matrix(mesh.param()), mesh.live_faces(), samples.Q, domain, options.keep_going);
   for (std::size_t p = 0; p < located.size(); ++p)
     mesh.faces()[live[static_cast<std::size_t>(located[p].face)]].points.push_back(static_cast<int>(p));
   split_until_one_vertex_each(mesh, samples.vertices, options.max_depth, out);
   if (domain == WarpDomain::kDisk) split_rim_ears(mesh, out);
   if (refine_by_error) {
     const double diagonal = (Vs.colwise().maxCoeff() - Vs.colwise().minCoeff()).norm();
-    ErrorRefinement refinement(Vs, Fs, samples, on_source, options.max_error_percent / 100.0 * diagonal,
-                               options.max_depth + kErrorDepthAllowance);
+    const int deepest = options.max_depth + kErrorDepthAllowance;
+    ErrorRefinement refinement(Vs, Fs, samples, on_source, options.max_error_percent / 100.0 * diagonal, deepest);
     // The thesis's closure first; then closing the error splits' T-junctions makes new faces, which
-    // are checked in turn, until closing adds none.
+    // are checked in turn, until closing adds none. Every round adds faces, which the vertex cap bounds.
     mesh.close_t_junctions();
     std::size_t checked = 0;
     for (;;) {
       refinement.check_faces_from(checked, mesh, out);
       checked = mesh.faces().size();
-      mesh.close_t_junctions(true);
+      mesh.close_t_junctions(true, 2 * deepest);
       if (mesh.faces().size() == checked) break;
     }
     refinement.locate_new_vertices(mesh);
@@ -286,9 +301,11 @@ PseudoMetamesh build_pseudo_metamesh(const VerticesRef& Vs, const FacesRef& Fs, 
     // Every metamesh vertex onto the source through the source's map (VI.1).
     out.on_source.resize(mesh.param().size());
     detail::parallel_blocks(out.on_source.size(), [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
+      for (std::size_t i = begin; i < end; ++i) {
+        if ((i & 255) == 0) cancel();
         out.on_source[i] = on_source.locate(mesh.param()[i], mesh.on_boundary(static_cast<int>(i)),
                                             i > begin ? out.on_source[i - 1].face : -1);
+      }
     });
   }
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "meshmorph/error.h"
+
 #include "meshmorph/metamesh/locate_points.h"
 
 namespace meshmorph::detail {
@@ -96,7 +98,7 @@ std::vector<int> MetameshRefinement::insert_on_rim(const std::vector<RimPoint>& 
     std::vector<int> chain{a};
     for (const auto& [s, i] : along) {
       if (s <= 1e-9 || s >= 1 - 1e-9) continue;  // on a corner already
-      const int m = static_cast<int>(param_.size());
+      const int m = next_vertex();
       param_.push_back(points[i].q);
       target_.push_back((1 - s) * target_[a] + s * target_[b]);
       on_boundary_.push_back(1);
@@ -131,7 +133,7 @@ int MetameshRefinement::insert_sample(std::size_t f, int p) {
   const Vec3 w = barycentric_of(f, p);
   auto& points = faces_[f].points;
   points.erase(std::remove(points.begin(), points.end(), p), points.end());
-  const int v = static_cast<int>(param_.size());
+  const int v = next_vertex();
   param_.push_back(Q_.row(p).transpose());
   target_.push_back(w[0] * target_[a] + w[1] * target_[b] + w[2] * target_[c]);
   on_boundary_.push_back(0);
@@ -165,9 +167,10 @@ void MetameshRefinement::blue_split(std::size_t f, int unsplit_edge) {
   ++blue_;
 }
 
-void MetameshRefinement::close_t_junctions(bool longest_edge) {
+void MetameshRefinement::close_t_junctions(bool longest_edge, int max_halvings) {
   // Children are visited too: a half edge can be split again where a neighbour was refined deeper.
   for (std::size_t f = 0; f < faces_.size(); ++f) {
+    if ((f & 1023) == 0) poll_cancel();
     if (!faces_[f].alive) continue;
     const auto v = faces_[f].v;
     auto count_split = [&](int& split, int& split_edge, int& unsplit_edge) {
@@ -181,7 +184,7 @@ void MetameshRefinement::close_t_junctions(bool longest_edge) {
     };
     int split = 0, split_edge = -1, unsplit_edge = -1;
     count_split(split, split_edge, unsplit_edge);
-    if (longest_edge && split > 0 && split < 3) {
+    if (longest_edge && split > 0 && split < 3 && faces_[f].halvings < max_halvings) {
       int longest = 0;
       for (int k = 1; k < 3; ++k)
         if ((param_[v[(k + 1) % 3]] - param_[v[k]]).squaredNorm() >
@@ -210,8 +213,17 @@ MatrixX3i MetameshRefinement::live_faces() const {
 
 // The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
 // the target the middle of its 3D edge, which lies on the target's surface (VI.17).
+int MetameshRefinement::next_vertex() {
+  MESHMORPH_REQUIRE(param_.size() < vertex_cap_, Error, "metamesh: the refinement needs more than ", vertex_cap_,
+                    " vertices (its cap); the inputs differ too much in detail where the pairs meet: try a larger "
+                    "--max-error (max_error_percent), or 0 to turn the refinement off");
+  return static_cast<int>(param_.size());
+}
+
 int MetameshRefinement::midpoint(int a, int b) {
-  const auto [it, added] = midpoint_.emplace(edge_key(a, b), static_cast<int>(param_.size()));
+  const long long key = edge_key(a, b);
+  if (const auto found = midpoint_.find(key); found != midpoint_.end()) return found->second;
+  const auto [it, added] = midpoint_.emplace(key, next_vertex());
   if (added) {
     Vec3 p = 0.5 * (param_[a] + param_[b]);
     if (domain_ == WarpDomain::kSphere) p.normalize();

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "detail/cancel_check.h"
 #include "detail/edge_key.h"
 #include "meshmorph/types.h"
 #include "meshmorph/warp/align_features.h"
@@ -75,7 +76,16 @@ class MetameshRefinement {
   // `longest_edge` a face split on an edge other than its longest has its longest edge split too
   // (Rivara's rule), which the neighbour across it closes in turn (by calling this again): repeated
   // greens on short edges otherwise leave slivers along a long edge that no split ever reaches.
-  void close_t_junctions(bool longest_edge = false);
+  // Rivara's extra splits are made only on faces of fewer than `max_halvings` halvings, which bounds
+  // them: without that bound they went on for ever on some maps (a tetrahedron against cow).
+  void close_t_junctions(bool longest_edge = false, int max_halvings = 0);
+
+  // Refinement stops with an Error naming the metamesh stage once it would make more than `cap`
+  // vertices, and polls `cancel` as it goes.
+  void set_limits(std::size_t cap, const CancelCheck* cancel) { vertex_cap_ = cap, cancel_ = cancel; }
+  void poll_cancel() const {
+    if (cancel_) (*cancel_)();
+  }
 
   // Live faces as an #F by 3 array.
   MatrixX3i live_faces() const;
@@ -85,6 +95,8 @@ class MetameshRefinement {
   std::size_t blue_splits() const { return blue_; }
 
  private:
+  // A new vertex's index, after checking the cap.
+  int next_vertex();
   bool has_midpoint(int a, int b) const { return midpoint_.count(edge_key(a, b)) > 0; }
   int midpoint(int a, int b);
   void green_split(std::size_t f, int edge);
@@ -102,6 +114,8 @@ class MetameshRefinement {
   std::unordered_set<long long> boundary_edges_;
   std::vector<char> on_boundary_;
   std::size_t red_ = 0, green_ = 0, blue_ = 0;
+  std::size_t vertex_cap_ = static_cast<std::size_t>(-1);
+  const CancelCheck* cancel_ = nullptr;
 };
 
 }  // namespace meshmorph::detail

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "detail/cancel_check.h"
 #include "detail/closest_point.h"
 #include "detail/parallel_for.h"
 
@@ -27,13 +28,31 @@ class TriangleGrid {
     for (Eigen::Index f = 0; f < F.rows(); ++f) mean_edge += (V.row(F(f, 1)) - V.row(F(f, 0))).norm();
     mean_edge /= std::max<Eigen::Index>(F.rows(), 1);
     cell_ = std::max({2.0 * mean_edge, (hi - lo_).maxCoeff() / 200.0, 1e-12});
-    for (int k = 0; k < 3; ++k) size_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo_[k]) / cell_)) + 1);
+    // A mesh of a few long faces among many small ones (a crumpled metamesh) would list each long face
+    // in millions of cells: the cells are made larger until the lists hold at most kMaxEntries.
+    const std::size_t kMaxEntries = 16 * static_cast<std::size_t>(F.rows()) + (1u << 20);
+    std::vector<std::array<Vec3, 2>> box(static_cast<std::size_t>(F.rows()));
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
       Vec3 a = V.row(F(f, 0)), b = a;
       for (int k = 1; k < 3; ++k) {
         a = a.cwiseMin(Vec3(V.row(F(f, k))));
         b = b.cwiseMax(Vec3(V.row(F(f, k))));
       }
+      box[static_cast<std::size_t>(f)] = {a, b};
+    }
+    for (;;) {
+      for (int k = 0; k < 3; ++k) size_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo_[k]) / cell_)) + 1);
+      std::size_t entries = 0;
+      for (const auto& [a, b] : box) {
+        const auto ca = cell_of(a), cb = cell_of(b);
+        entries += static_cast<std::size_t>(cb[0] - ca[0] + 1) * (cb[1] - ca[1] + 1) * (cb[2] - ca[2] + 1);
+        if (entries > kMaxEntries) break;
+      }
+      if (entries <= kMaxEntries || std::max({size_[0], size_[1], size_[2]}) <= 1) break;
+      cell_ *= 2;
+    }
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      const auto& [a, b] = box[static_cast<std::size_t>(f)];
       const auto ca = cell_of(a), cb = cell_of(b);
       for (int x = ca[0]; x <= cb[0]; ++x)
         for (int y = ca[1]; y <= cb[1]; ++y)
@@ -145,12 +164,18 @@ bool SurfaceDistanceField::within(const Vec3& p, double radius) const {
   return F_.rows() > 0 && grid_->faces.within(p, radius);
 }
 
-SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F) {
+SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F,
+                                    const std::function<bool()>& keep_going) {
   SurfaceDistance d;
   if (P.rows() == 0 || F.rows() == 0) return d;
+  const detail::CancelCheck cancel(keep_going, "measure");
+  cancel();
   const SurfaceDistanceField distance(V, F);
   std::vector<double> each(static_cast<std::size_t>(P.rows()));
-  detail::parallel_for(each.size(), [&](std::size_t i) { each[i] = distance(P.row(static_cast<Eigen::Index>(i)).transpose()); });
+  detail::parallel_for(each.size(), [&](std::size_t i) {
+    if ((i & 255) == 0) cancel();
+    each[i] = distance(P.row(static_cast<Eigen::Index>(i)).transpose());
+  });
   for (const double e : each) {
     d.max = std::max(d.max, e);
     d.mean += e;
@@ -159,10 +184,11 @@ SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, 
   return d;
 }
 
-double hausdorff_percent(const VerticesRef& VA, const FacesRef& FA, const VerticesRef& VB, const FacesRef& FB) {
+double hausdorff_percent(const VerticesRef& VA, const FacesRef& FA, const VerticesRef& VB, const FacesRef& FB,
+                         const std::function<bool()>& keep_going) {
   const double diagonal = (VB.colwise().maxCoeff() - VB.colwise().minCoeff()).norm();
-  const double ab = distance_to_surface(samples_of(VA, FA), VB, FB).max;
-  const double ba = distance_to_surface(samples_of(VB, FB), VA, FA).max;
+  const double ab = distance_to_surface(samples_of(VA, FA), VB, FB, keep_going).max;
+  const double ba = distance_to_surface(samples_of(VB, FB), VA, FA, keep_going).max;
   return diagonal > 0 ? 100.0 * std::max(ab, ba) / diagonal : 0.0;
 }
 

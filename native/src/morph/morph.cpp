@@ -50,12 +50,19 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   auto report_progress = [&](double fraction, const std::string& stage) {
     if (options.progress && !options.progress(fraction, stage)) throw CancelledError("the morph was cancelled");
   };
+  // Each stage polls `progress` from inside its long loops through its options' keep_going.
+  auto keep_going_at = [&](double fraction, const char* stage) -> std::function<bool()> {
+    if (!options.progress) return {};
+    return [&options, fraction, stage] { return options.progress(fraction, stage); };
+  };
   MorphResult result;
   nlohmann::json& r = result.report;
 
   report_progress(0.0, "validate");
   auto t = Clock::now();
-  const MeshReport source_mesh = validate_mesh(Vs, Fs), target_mesh = validate_mesh(Vt, Ft);
+  const MeshReport source_mesh = validate_mesh(Vs, Fs);
+  report_progress(0.05, "validate");
+  const MeshReport target_mesh = validate_mesh(Vt, Ft);
   require_supported(source_mesh, "source");
   require_supported(target_mesh, "target");
   MESHMORPH_REQUIRE(source_mesh.topology == target_mesh.topology, InvalidMeshError,
@@ -68,14 +75,16 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   check_pairs(pairs, Fs, Vs.rows(), Ft, Vt.rows(), domain == WarpDomain::kDisk);
   r["seconds"]["validate"] = since(t);
 
-  // The common method lifts through the maps by central projection, which needs every map face within
-  // a hemisphere: a mesh of a few large faces (a cube, a tetrahedron) is first subdivided in 3D, which
-  // keeps its surface and its vertex indices exactly.
-  constexpr Eigen::Index kFewestForCommon = 500;
-  if (options.method == MorphMethod::kCommon && (Vs.rows() < kFewestForCommon || Vt.rows() < kFewestForCommon)) {
+  // A mesh of a few large faces (a cube, a tetrahedron) is first subdivided in 3D, which keeps its
+  // surface and its vertex indices exactly. The common method lifts through the maps by central
+  // projection, which needs every map face within a hemisphere; the thesis method's warp folds such
+  // faces, and its metamesh, refined against a map of a few faces that each span a quarter of the
+  // sphere, grew without end (a cube into a UV sphere passed 2 million vertices).
+  constexpr Eigen::Index kFewestVertices = 500;
+  if (Vs.rows() < kFewestVertices || Vt.rows() < kFewestVertices) {
     const auto finer = [&](const VerticesRef& V, const FacesRef& F, int& levels) {
       TriangleMesh m{V, F};
-      for (levels = 0; m.V.rows() < kFewestForCommon; ++levels) m = detail::subdivide_linear(m.V, m.F);
+      for (levels = 0; m.V.rows() < kFewestVertices; ++levels) m = detail::subdivide_linear(m.V, m.F);
       return m;
     };
     int source_levels = 0, target_levels = 0;
@@ -89,10 +98,12 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   report_progress(0.1, "parameterize");
   t = Clock::now();
   // The two maps are independent: the target's is made on a second thread meanwhile.
-  auto target_job = std::async(std::launch::async, [&] { return parameterize(Vt, Ft); });
+  const std::function<bool()> keep_parameterizing = keep_going_at(0.1, "parameterize");
+  auto target_job = std::async(std::launch::async,
+                               [&] { return parameterize(Vt, Ft, ParamMethod::kDefault, keep_parameterizing); });
   Parameterization source_map;
   try {
-    source_map = parameterize(Vs, Fs);
+    source_map = parameterize(Vs, Fs, ParamMethod::kDefault, keep_parameterizing);
   } catch (...) {
     target_job.wait();  // the job reads Vt and Ft, which the caller may free once this throws
     throw;
@@ -138,7 +149,9 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   } else {
     report_progress(0.7, "align");
     t = Clock::now();
-    const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, options.align);
+    AlignOptions align = options.align;
+    align.keep_going = keep_going_at(0.7, "align");
+    const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, align);
     r["seconds"]["align"] = since(t);
     if (options.keep_stages) {
       keep_stages("source", Vs, Fs, source_map, &aligned.source, result.stages);
@@ -151,8 +164,9 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
 
     report_progress(0.85, "metamesh");
     t = Clock::now();
-    PseudoMetamesh mm =
-        build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, options.metamesh);
+    MetameshOptions metamesh = options.metamesh;
+    metamesh.keep_going = keep_going_at(0.85, "metamesh");
+    PseudoMetamesh mm = build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, metamesh);
     r["seconds"]["metamesh"] = since(t);
     r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
                      {"crowded_faces", mm.crowded_faces}, {"inserted_vertices", mm.inserted_vertices},
@@ -169,9 +183,10 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   // How closely the metamesh takes each shape: two-sided Hausdorff, % of each input's diagonal. The
   // two are independent; the source's is measured on a second thread (its future waits for it, also
   // when the target's throws), so that their grids are built at the same time.
-  auto source_error =
-      std::async(std::launch::async, [&] { return hausdorff_percent(source_shape, result.F, Vs, Fs); });
-  const double target_error = hausdorff_percent(target_shape, result.F, Vt, Ft);
+  const std::function<bool()> keep_measuring = keep_going_at(0.95, "measure");
+  auto source_error = std::async(std::launch::async,
+                                 [&] { return hausdorff_percent(source_shape, result.F, Vs, Fs, keep_measuring); });
+  const double target_error = hausdorff_percent(target_shape, result.F, Vt, Ft, keep_measuring);
   r["approximation"] = {{"source_hausdorff_percent", source_error.get()}, {"target_hausdorff_percent", target_error}};
   r["seconds"]["measure"] = since(t);
   result.source = std::move(source_shape);

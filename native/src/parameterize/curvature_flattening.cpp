@@ -6,6 +6,7 @@
 #include <queue>
 #include <vector>
 
+#include "detail/cancel_check.h"
 #include "detail/triangle_angles.h"
 #include "meshmorph/parameterize/sphere_validity.h"
 
@@ -87,8 +88,10 @@ FlatteningResult flatten_to_sphere(const VerticesRef& V, const FacesRef& F, cons
 
   FlatteningResult result;
   const std::size_t per_round = static_cast<std::size_t>(options.iterations_per_vertex * static_cast<double>(n));
+  const CancelCheck cancel(options.keep_going, "flattening");
   for (result.rounds = 1; result.rounds <= options.max_rounds; ++result.rounds) {
     for (std::size_t it = 0; it < per_round && !heap.empty(); ++it) {
+      if ((it & 255) == 0) cancel();
       const auto [priority, id] = heap.top();
       heap.pop();
       const auto [v, version] = id;

@@ -3,6 +3,8 @@
 // of largest |K_S| (IV.62) to the barycentre of its neighbours (IV.61), with local curvature
 // updates, then test whether the result is star-shaped from its centroid and project it (IV.63).
 
+#include <functional>
+
 #include "meshmorph/types.h"
 
 namespace meshmorph::detail {
@@ -11,6 +13,7 @@ struct FlatteningOptions {
   double iterations_per_vertex = 5.0;  // the thesis's It = 5 N per round
   int max_rounds = 4;                  // rounds of It iterations before giving up on star-shapedness
   double move_threshold = 1e-3;        // relative to the mean edge length: smaller moves are skipped
+  std::function<bool()> keep_going;    // polled in the loop; returning false cancels (CancelledError)
 };
 
 struct FlatteningResult {

@@ -60,7 +60,8 @@ const char* to_string(ParamMethod method) {
   return "default";
 }
 
-Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method) {
+Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method,
+                              const std::function<bool()>& keep_going) {
   const auto start = std::chrono::steady_clock::now();
   const MeshReport mesh = validate_mesh(V, F);
   require_supported(mesh);
@@ -90,6 +91,7 @@ Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMeth
     SphereMapOptions options;
     options.method = method == ParamMethod::kAlexa ? SphereMethod::kAlexa : SphereMethod::kCurvature;
     options.allow_folds = method == ParamMethod::kAlexa;
+    options.keep_going = keep_going;
     SphereMap map = map_to_sphere(V, F, options);
     const SphereDistortion d = sphere_distortion(V, F, map.S);
     r["flipped_faces"] = map.validity.flipped_faces;

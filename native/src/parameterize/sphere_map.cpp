@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "detail/cancel_check.h"
 #include "detail/openmesh_mesh.h"
 #include "meshmorph/error.h"
 #include "meshmorph/normalize/normalize.h"
@@ -65,12 +66,15 @@ SimplifyResult continue_simplification(const SimplifyResult& fine, const Simplif
 }  // namespace
 
 SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMapOptions& options) {
+  const detail::CancelCheck cancel(options.keep_going, "sphere map");
   const MeshReport report = validate_mesh(V, F);
+  cancel();
   require_supported(report);
   MESHMORPH_REQUIRE(report.topology == Topology::kSphere, InvalidMeshError,
                     "a sphere map needs a closed genus-0 mesh; this mesh has ", report.boundary_loops,
                     " boundary loops");
   const MatrixX3d Vn = compute_normalization(V).apply(V);
+  cancel();
   SphereMap map;
 
   if (options.method == SphereMethod::kAlexa) {
@@ -81,6 +85,7 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
   } else {
     auto start = Clock::now();
     SimplifyOptions coarse;
+    if (options.keep_going) coarse.progress = [&](double) { return options.keep_going(); };
     coarse.target_vertices = std::max<std::size_t>(options.coarse_vertices, 4);
     SimplifyResult simplified = simplify(Vn, F, coarse);
     map.seconds_simplify = since(start);
@@ -91,6 +96,7 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
     detail::FlatteningOptions flattening;
     flattening.iterations_per_vertex = options.iterations_per_vertex;
     flattening.max_rounds = options.flattening_rounds;
+    flattening.keep_going = options.keep_going;
     detail::FlatteningResult flat = flatten_to_sphere(simplified.mesh.V, simplified.mesh.F, flattening);
     map.flattening_rounds = flat.rounds;
     map.seconds_flatten = since(start);
@@ -124,9 +130,10 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
     for (Eigen::Index f = 0; f < simplified.mesh.F.rows(); ++f)
       mesh.add_face(original(simplified.mesh.F(f, 0)), original(simplified.mesh.F(f, 1)),
                     original(simplified.mesh.F(f, 2)));
+    cancel();
     const detail::InsertionStats stats =
-        detail::insert_vertices_on_sphere(mesh, simplified.collapses, simplified.collapses.size());
-    detail::relax_on_sphere(mesh, Vn, options.relaxation_sweeps);
+        detail::insert_vertices_on_sphere(mesh, simplified.collapses, simplified.collapses.size(), options.keep_going);
+    detail::relax_on_sphere(mesh, Vn, options.relaxation_sweeps, options.keep_going);
     map.inserted_by_candidates = stats.by_candidates;
     map.inserted_by_bisector = stats.by_bisector;
     map.S.resize(V.rows(), 3);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 
+#include "detail/cancel_check.h"
 #include "meshmorph/error.h"
 #include "parameterize/spherical_triangle.h"
 
@@ -142,13 +143,16 @@ void relax_vertex(OmMesh& mesh, int u, Ring& ring, std::vector<Vec3>& scratch) {
 
 }  // namespace
 
-InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count) {
+InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count,
+                                         const std::function<bool()>& keep_going) {
+  const CancelCheck cancel(keep_going, "vertex insertion");
   InsertionStats stats;
   count = std::min(count, collapses.size());
   constexpr int kLevels = 8;  // three rounds of 1-to-4 subdivision: 8 steps along each edge
   std::vector<Vec3> ring_points;
   Ring ring, scratch_ring;
   for (std::size_t step = 0; step < count; ++step) {
+    if ((step & 63) == 0) cancel();
     const EdgeCollapse& c = collapses[collapses.size() - 1 - step];
     auto handle = [](int v) { return v >= 0 ? OpenMesh::VertexHandle(v) : OpenMesh::VertexHandle(); };
     mesh.vertex_split(handle(c.removed), handle(c.kept), handle(c.left), handle(c.right));
@@ -198,12 +202,14 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
   return stats;
 }
 
-void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps) {
+void relax_on_sphere(OmMesh& mesh, const VerticesRef& V, int sweeps, const std::function<bool()>& keep_going) {
+  const CancelCheck cancel(keep_going, "relaxation");
   std::vector<Vec3> ring_points;
   Ring ring;
   auto p = [&](int i) -> Vec3 { return V.row(i).transpose(); };
   for (int sweep = 0; sweep < sweeps; ++sweep) {
     for (const auto vh : mesh.vertices()) {
+      if ((vh.idx() & 255) == 0) cancel();
       if (mesh.is_isolated(vh)) continue;
       const int u = vh.idx();
       ring_faces(mesh, u, ring);

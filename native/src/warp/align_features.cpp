@@ -10,6 +10,7 @@
 #include <set>
 
 #include "detail/best_rotation.h"
+#include "detail/cancel_check.h"
 #include "meshmorph/error.h"
 #include "meshmorph/parameterize/sphere_validity.h"
 #include "meshmorph/warp/mesh_quality.h"
@@ -129,7 +130,9 @@ MatrixX3d warp_to_goals(const VerticesRef& P0, const FacesRef& F, WarpDomain dom
   };
   const int max_attempts = 64 * std::max(options.steps, 1) + options.max_halvings;
   int attempts = 0;
+  const detail::CancelCheck cancel(options.keep_going, "warp");
   while (done < 1.0 && n > 0) {
+    cancel();
     const double t = done + step > 1.0 - 1e-12 ? 1.0 : done + step;
     for (std::size_t k = 0; k < n; ++k) {
       C.row(k) = P.row(controls[k]);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -54,8 +55,9 @@ class PointLocator {
 // @param[in] Q       #Q by 3 points in the same domain
 // @return #Q surface points; a point in no face (outside the disk, or lost to rounding on an edge)
 //         gets the face whose barycentric coordinates are least negative, clamped onto it
+// keep_going is polled as the points are located; returning false cancels (CancelledError).
 std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F, const VerticesRef& Q,
-                                        WarpDomain domain);
+                                        WarpDomain domain, const std::function<bool()>& keep_going = {});
 
 // Barycentric coordinates of q against the triangle (a, b, c): in the plane, or on the sphere of the
 // point where the ray from the centre through q meets the triangle's plane (VI.10-16). They sum to 1;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "meshmorph/metamesh/locate_points.h"
@@ -38,7 +40,16 @@ struct MetameshOptions {
   // vertex they hold and at their centroid), in % of the source's bounding-box diagonal, are split
   // further. 0 turns it off and leaves the thesis's construction.
   double max_error_percent = 0.45;
+  // The most vertices the metamesh may get; 0: 4 (N_s + N_t) + 20,000. Where one input is far coarser
+  // than the other (a tetrahedron against a cow) the refinement could otherwise grow by millions of
+  // vertices; reaching the cap is an Error naming the stage and the way out (a larger max_error_percent).
+  std::size_t max_vertices = 0;
+  // Called inside the long loops; returning false cancels (CancelledError).
+  std::function<bool()> keep_going;
 };
+
+// MetameshOptions::max_vertices with its default resolved for inputs of ns and nt vertices.
+std::size_t metamesh_vertex_cap(const MetameshOptions& options, std::size_t ns, std::size_t nt);
 
 // @param[in] Vs, Fs  the source mesh (3D) and Ss its aligned map
 // @param[in] Vt, Ft  the target mesh (3D) and St its aligned map; St and Ss are embeddings of one domain

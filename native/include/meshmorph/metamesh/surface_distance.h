@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -49,10 +50,13 @@ class SurfaceDistanceField {
 };
 
 // One side: from the points P to the surface (V, F), through a uniform grid over the faces.
-SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F);
+// keep_going is polled as the points are measured; returning false cancels (CancelledError).
+SurfaceDistance distance_to_surface(const VerticesRef& P, const VerticesRef& V, const FacesRef& F,
+                                    const std::function<bool()>& keep_going = {});
 
 // Two-sided Hausdorff distance between two surfaces, sampled at their vertices and face centroids, in
 // percent of the bounding-box diagonal of B (the reference shape).
-double hausdorff_percent(const VerticesRef& VA, const FacesRef& FA, const VerticesRef& VB, const FacesRef& FB);
+double hausdorff_percent(const VerticesRef& VA, const FacesRef& FA, const VerticesRef& VB, const FacesRef& FB,
+                         const std::function<bool()>& keep_going = {});
 
 }  // namespace meshmorph

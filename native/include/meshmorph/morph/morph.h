@@ -27,10 +27,11 @@ const char* to_string(MorphMethod method);
 struct MorphOptions {
   MorphMethod method = MorphMethod::kThesis;  // kCommon is not yet the default: see README
   CommonTriangulationOptions common;  // its keep_going is set by morph() from `progress`
-  AlignOptions align;         // kThesis
-  MetameshOptions metamesh;   // kThesis
-  // Called between stages with the fraction done and the stage's name; returning false cancels
-  // (CancelledError).
+  AlignOptions align;         // kThesis; its keep_going is set by morph() from `progress`
+  MetameshOptions metamesh;   // kThesis; likewise
+  // Called between stages with the fraction done and the stage's name, and from inside each stage's
+  // long loops (through the stage's keep_going, at most every 5 ms, from the stage's worker threads
+  // too: it must be thread-safe); returning false cancels (CancelledError) within 0.5 s.
   std::function<bool(double, const std::string&)> progress;
   // Keep the intermediate meshes in MorphResult::stages, for inspection and previews.
   bool keep_stages = false;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,10 @@ struct Parameterization {
 // Parameterizes a sphere- or disk-like mesh with the chosen method and measures the result: the
 // one call behind `meshmorph param` and the Python interface. Baselines that can fold (harmonic,
 // alexa) return their folded maps with valid == false; the default methods never do.
-// @throws InvalidMeshError for unsupported meshes or a method of the other domain
-Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method = ParamMethod::kDefault);
+// keep_going is polled in the sphere map's long loops (the disk map is one sparse solve); returning
+// false cancels.
+// @throws InvalidMeshError for unsupported meshes or a method of the other domain; CancelledError
+Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method = ParamMethod::kDefault,
+                              const std::function<bool()>& keep_going = {});
 
 }  // namespace meshmorph

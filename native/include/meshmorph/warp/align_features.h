@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct AlignOptions {
   int steps = 15;               // equal steps (§V.5); 5, 15 and 30 all align cow and triceratops, worst f_ss alike
   int max_halvings = 16;        // a step that would fold is halved at most this many times in a row
   bool meet_at_midpoint = true;  // false: the source's features move onto the target's, which stay
+  std::function<bool()> keep_going;  // polled before each step; returning false cancels (CancelledError)
 };
 
 // What one warp did; the thesis's measures (V.24-V.32) against the map before warping.

@@ -1,0 +1,148 @@
+// Cancellation of a large morph (issue 12): two ~46,000-vertex meshes (cow and triceratops, 1-to-4
+// subdivided twice; the demo's pairs keep their indices) morphed while another thread asks the
+// progress callback to stop at a random moment of a chosen stage. The morph must end with
+// CancelledError within 0.5 s of the request, whatever the stage. A long test (label "long"): one
+// full morph first to learn how long each stage takes, then 20 cancelled ones.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <unordered_map>
+
+#include "meshmorph/error.h"
+#include "meshmorph/io/read_pairs.h"
+#include "meshmorph/morph/morph.h"
+#include "support/mesh_factory.h"
+
+namespace meshmorph {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// 1-to-4 at the edge midpoints; the input's vertices keep their indices (new ones are appended).
+TriangleMesh subdivide(const TriangleMesh& in) {
+  std::vector<Eigen::RowVector3d> V;
+  for (Eigen::Index i = 0; i < in.V.rows(); ++i) V.push_back(in.V.row(i));
+  std::unordered_map<long long, int> middle;
+  auto midpoint = [&](int a, int b) {
+    const long long key = static_cast<long long>(std::min(a, b)) << 32 | static_cast<unsigned>(std::max(a, b));
+    const auto [it, added] = middle.emplace(key, static_cast<int>(V.size()));
+    if (added) V.push_back(0.5 * (V[a] + V[b]));
+    return it->second;
+  };
+  TriangleMesh out;
+  out.F.resize(4 * in.F.rows(), 3);
+  for (Eigen::Index f = 0; f < in.F.rows(); ++f) {
+    const int a = in.F(f, 0), b = in.F(f, 1), c = in.F(f, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.F.row(4 * f) << a, ab, ca;
+    out.F.row(4 * f + 1) << ab, b, bc;
+    out.F.row(4 * f + 2) << ca, bc, c;
+    out.F.row(4 * f + 3) << ab, bc, ca;
+  }
+  out.V.resize(static_cast<Eigen::Index>(V.size()), 3);
+  for (std::size_t i = 0; i < V.size(); ++i) out.V.row(static_cast<Eigen::Index>(i)) = V[i];
+  return out;
+}
+
+TriangleMesh large(const std::string& name) {
+  // MESHMORPH_CANCEL_LEVELS picks another count (the default 2: ~46,000 vertices; 3 gives ~180,000,
+  // on which the sphere map's simplification makes degenerate faces today and the morph is refused).
+  const char* levels_env = std::getenv("MESHMORPH_CANCEL_LEVELS");
+  const int levels = levels_env ? std::atoi(levels_env) : 2;
+  TriangleMesh m = test::load_real_mesh(name);
+  for (int k = 0; k < levels; ++k) m = subdivide(m);
+  return m;
+}
+
+// A progress callback that says stop once `cancel` is set, and remembers the stage it was last told.
+struct Canceller {
+  std::atomic<bool> cancel{false};
+  std::mutex mutex;
+  std::string stage;
+  std::map<std::string, Clock::time_point> entered;  // first call of each stage
+
+  bool operator()(double, const std::string& s) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      if (s != stage) stage = s;
+      entered.emplace(s, Clock::now());
+    }
+    return !cancel.load();
+  }
+  bool in(const std::string& s) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    return entered.count(s) > 0;
+  }
+};
+
+TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
+  const TriangleMesh source = large("cow"), target = large("triceratops");
+  const std::vector<FeaturePair> pairs = read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/cow_triceratops.json");
+  std::printf("source %lld, target %lld vertices\n", static_cast<long long>(source.V.rows()),
+              static_cast<long long>(target.V.rows()));
+
+  // One full morph: how long each stage takes, so that the moments below fall inside the stages.
+  const std::vector<std::string> stages = {"parameterize", "align", "metamesh", "measure"};
+  std::map<std::string, double> seconds;
+  {
+    const auto start = Clock::now();
+    const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs);
+    for (const auto& s : stages) seconds[s] = full.report["seconds"][s].get<double>();
+    std::printf("full morph %.1f s:", std::chrono::duration<double>(Clock::now() - start).count());
+    for (const auto& s : stages) std::printf(" %s %.2f s", s.c_str(), seconds[s]);
+    std::printf("\n");
+  }
+
+  std::mt19937 random(12);
+  std::map<std::string, double> worst;
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::string& stage = stages[static_cast<std::size_t>(trial) % stages.size()];
+    const double delay = std::uniform_real_distribution<double>(0.0, 0.9)(random) * seconds[stage];
+    Canceller canceller;
+    MorphOptions options;
+    options.progress = [&](double f, const std::string& s) { return canceller(f, s); };
+    Clock::time_point asked = Clock::now();
+    std::string asked_in;
+    std::atomic<bool> finished{false};
+    std::thread watcher([&] {
+      while (!canceller.in(stage))
+        if (finished) return;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+      {
+        const std::lock_guard<std::mutex> lock(canceller.mutex);
+        asked_in = canceller.stage;
+      }
+      asked = Clock::now();
+      canceller.cancel = true;
+    });
+    bool cancelled = false;
+    try {
+      morph(source.V, source.F, target.V, target.F, pairs, options);
+    } catch (const CancelledError&) {
+      cancelled = true;
+    }
+    const auto returned = Clock::now();
+    finished = true;
+    watcher.join();
+    ASSERT_TRUE(cancelled) << "trial " << trial << ": the morph ended before the cancel in " << stage;
+    const double latency = std::chrono::duration<double>(returned - asked).count();
+    std::printf("trial %2d: cancel %.2f s into %-12s (seen in %-12s) returned after %.3f s\n", trial, delay,
+                stage.c_str(), asked_in.c_str(), latency);
+    worst[asked_in] = std::max(worst[asked_in], latency);
+    EXPECT_LT(latency, 0.5) << "trial " << trial << " in " << asked_in;
+  }
+  for (const auto& [stage, latency] : worst) std::printf("worst latency in %s: %.3f s\n", stage.c_str(), latency);
+}
+
+}  // namespace
+}  // namespace meshmorph
