@@ -86,7 +86,8 @@ struct Canceller {
 
 TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
   const TriangleMesh source = large("cow"), target = large("triceratops");
-  const std::vector<FeaturePair> pairs = read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/cow_triceratops.json");
+  const std::vector<FeaturePair> pairs =
+      read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/cow_triceratops.json");
   std::printf("source %lld, target %lld vertices\n", static_cast<long long>(source.V.rows()),
               static_cast<long long>(target.V.rows()));
 
@@ -106,40 +107,49 @@ TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
   std::map<std::string, double> worst;
   for (int trial = 0; trial < 20; ++trial) {
     const std::string& stage = stages[static_cast<std::size_t>(trial) % stages.size()];
-    const double delay = std::uniform_real_distribution<double>(0.0, 0.9)(random) * seconds[stage];
-    Canceller canceller;
-    MorphOptions options;
-    options.progress = [&](double f, const std::string& s) { return canceller(f, s); };
-    Clock::time_point asked = Clock::now();
-    std::string asked_in;
-    std::atomic<bool> finished{false};
-    std::thread watcher([&] {
-      while (!canceller.in(stage))
-        if (finished) return;
-        else std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      std::this_thread::sleep_for(std::chrono::duration<double>(delay));
-      {
-        const std::lock_guard<std::mutex> lock(canceller.mutex);
-        asked_in = canceller.stage;
+    double delay = std::uniform_real_distribution<double>(0.0, 0.9)(random) * seconds[stage];
+    // On a shared machine a stage can run faster than it did in the full morph and end before the
+    // moment: then the trial is run again with half the delay (the moment stays inside the stage).
+    for (int attempt = 0;; ++attempt, delay *= 0.5) {
+      Canceller canceller;
+      MorphOptions options;
+      options.progress = [&](double f, const std::string& s) { return canceller(f, s); };
+      Clock::time_point asked = Clock::now();
+      std::string asked_in;
+      std::atomic<bool> finished{false};
+      std::thread watcher([&] {
+        while (!canceller.in(stage))
+          if (finished)
+            return;
+          else
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+        {
+          const std::lock_guard<std::mutex> lock(canceller.mutex);
+          asked_in = canceller.stage;
+        }
+        asked = Clock::now();
+        canceller.cancel = true;
+      });
+      bool cancelled = false;
+      try {
+        morph(source.V, source.F, target.V, target.F, pairs, options);
+      } catch (const CancelledError&) {
+        cancelled = true;
       }
-      asked = Clock::now();
-      canceller.cancel = true;
-    });
-    bool cancelled = false;
-    try {
-      morph(source.V, source.F, target.V, target.F, pairs, options);
-    } catch (const CancelledError&) {
-      cancelled = true;
+      const auto returned = Clock::now();
+      finished = true;
+      watcher.join();
+      if (!cancelled && attempt < 4) continue;
+      ASSERT_TRUE(cancelled) << "trial " << trial << ": the morph ended before the cancel in " << stage;
+      const double latency = std::chrono::duration<double>(returned - asked).count();
+      std::printf("trial %2d: cancel %.2f s into %-12s (seen in %-12s) returned after %.3f s\n", trial, delay,
+                  stage.c_str(), asked_in.c_str(), latency);
+      std::fflush(stdout);
+      worst[asked_in] = std::max(worst[asked_in], latency);
+      EXPECT_LT(latency, 0.5) << "trial " << trial << " in " << asked_in;
+      break;
     }
-    const auto returned = Clock::now();
-    finished = true;
-    watcher.join();
-    ASSERT_TRUE(cancelled) << "trial " << trial << ": the morph ended before the cancel in " << stage;
-    const double latency = std::chrono::duration<double>(returned - asked).count();
-    std::printf("trial %2d: cancel %.2f s into %-12s (seen in %-12s) returned after %.3f s\n", trial, delay,
-                stage.c_str(), asked_in.c_str(), latency);
-    worst[asked_in] = std::max(worst[asked_in], latency);
-    EXPECT_LT(latency, 0.5) << "trial " << trial << " in " << asked_in;
   }
   for (const auto& [stage, latency] : worst) std::printf("worst latency in %s: %.3f s\n", stage.c_str(), latency);
 }

@@ -6,7 +6,6 @@
 // in 3D first and the metamesh has a vertex cap (MetameshOptions::max_vertices).
 
 #include <gtest/gtest.h>
-
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -14,8 +13,8 @@
 #include <ctime>
 #include <limits>
 #include <map>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "meshmorph/error.h"
@@ -48,8 +47,18 @@ TriangleMesh octahedron() {
 }
 TriangleMesh cube() {  // Blender's default cube, triangulated
   return mesh({{-1, -1, -1}, {-1, -1, 1}, {-1, 1, -1}, {-1, 1, 1}, {1, -1, -1}, {1, -1, 1}, {1, 1, -1}, {1, 1, 1}},
-              {{0, 1, 3}, {0, 3, 2}, {4, 6, 7}, {4, 7, 5}, {0, 4, 5}, {0, 5, 1},
-               {2, 3, 7}, {2, 7, 6}, {0, 2, 6}, {0, 6, 4}, {1, 5, 7}, {1, 7, 3}});
+              {{0, 1, 3},
+               {0, 3, 2},
+               {4, 6, 7},
+               {4, 7, 5},
+               {0, 4, 5},
+               {0, 5, 1},
+               {2, 3, 7},
+               {2, 7, 6},
+               {0, 2, 6},
+               {0, 6, 4},
+               {1, 5, 7},
+               {1, 7, 3}});
 }
 TriangleMesh hedra() {  // 5 vertices: a triangular bipyramid
   return mesh({{0, 0, 1.3}, {0, 0, -1.3}, {1, 0, 0}, {-0.5, 0.866, 0}, {-0.5, -0.866, 0}},
@@ -143,8 +152,12 @@ struct Coarse {
   const char* name;
   TriangleMesh (*make)();
 };
-const Coarse kClosed[] = {{"tetrahedron", tetrahedron}, {"pyramid", pyramid}, {"octahedron", octahedron},
-                          {"cube", cube}, {"icosahedron", [] { return test::icosphere(0); }}, {"hedra", hedra}};
+const Coarse kClosed[] = {{"tetrahedron", tetrahedron},
+                          {"pyramid", pyramid},
+                          {"octahedron", octahedron},
+                          {"cube", cube},
+                          {"icosahedron", [] { return test::icosphere(0); }},
+                          {"hedra", hedra}};
 
 // Three pairs: the coarse mesh's vertices 0, 1, 2 and the real mesh's 0, 1000, 2000.
 std::vector<FeaturePair> three_pairs(bool coarse_is_source) {
@@ -223,7 +236,7 @@ TEST(CoarseMeshes, SwappedTargetsAreRefusedInOneLine) {
   const TriangleMesh s = test::icosphere(3);
   std::vector<int> v;
   for (const Eigen::RowVector3d& d : {Eigen::RowVector3d(1, 0, 0), Eigen::RowVector3d(0, 1, 0),
-                                     Eigen::RowVector3d(0, 0, 1), Eigen::RowVector3d(-1, -1, -1)})
+                                      Eigen::RowVector3d(0, 0, 1), Eigen::RowVector3d(-1, -1, -1)})
     v.push_back(nearest_direction(s.V, d));
   const std::vector<FeaturePair> pairs{{v[0], v[1], "a"}, {v[1], v[0], "b"}, {v[2], v[2], "c"}, {v[3], v[3], "d"}};
   expect_outcome(s, s, pairs, Outcome::kInvalidPairs, "cannot be aligned without folding", "swapped");

@@ -32,7 +32,8 @@ class CancelCheck {
 
  private:
   using Clock = std::chrono::steady_clock;
-  static constexpr Clock::rep kInterval = std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(5)).count();
+  static constexpr Clock::rep kInterval =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::milliseconds(5)).count();
   const std::function<bool()>& keep_going_;
   const char* stage_;
   mutable std::atomic<Clock::rep> last_{0};

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "meshmorph/error.h"
-
 #include "meshmorph/metamesh/locate_points.h"
 
 namespace meshmorph::detail {
@@ -211,8 +210,6 @@ MatrixX3i MetameshRefinement::live_faces() const {
   return Eigen::Map<const MatrixX3i>(corners.data(), static_cast<Eigen::Index>(corners.size() / 3), 3);
 }
 
-// The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
-// the target the middle of its 3D edge, which lies on the target's surface (VI.17).
 int MetameshRefinement::next_vertex() {
   MESHMORPH_REQUIRE(param_.size() < vertex_cap_, Error, "metamesh: the refinement needs more than ", vertex_cap_,
                     " vertices (its cap); the inputs differ too much in detail where the pairs meet: try a larger "
@@ -220,6 +217,8 @@ int MetameshRefinement::next_vertex() {
   return static_cast<int>(param_.size());
 }
 
+// The edge's midpoint, made once: on the domain the middle of the edge (pushed onto the sphere), on
+// the target the middle of its 3D edge, which lies on the target's surface (VI.17).
 int MetameshRefinement::midpoint(int a, int b) {
   const long long key = edge_key(a, b);
   if (const auto found = midpoint_.find(key); found != midpoint_.end()) return found->second;

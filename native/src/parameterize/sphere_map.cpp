@@ -108,7 +108,11 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
       start = Clock::now();
       coarse.target_vertices = 4;
       coarse.max_normal_deviation_degrees = 180.0;  // only topology limits the collapses here
-      simplified = continue_simplification(simplified, coarse);
+      // Going on from the simplified mesh saves a pass over the input, but on flat, finely subdivided
+      // regions the first pass can leave a zero-area face, which simplify refuses: then from the input.
+      simplified = validate_mesh(simplified.mesh.V, simplified.mesh.F).topology == Topology::kSphere
+                       ? continue_simplification(simplified, coarse)
+                       : simplify(Vn, F, coarse);
       map.seconds_simplify += since(start);
       MESHMORPH_REQUIRE(simplified.mesh.V.rows() == 4, Error, "no valid spherical map: flattening was not star-shaped "
                         "and the mesh could not be collapsed to a tetrahedron (stopped at ",
