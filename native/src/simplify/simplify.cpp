@@ -61,6 +61,15 @@ SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyO
   decimater.module(quadric).unset_max_err();
   decimater.module(normal_flipping).set_max_normal_deviation(options.max_normal_deviation_degrees);
   decimater.module(recorder).set_sink(&result.collapses);
+  const std::function<bool()> keep_going = [&] {
+    const double done = static_cast<double>(result.collapses.size());
+    return !options.progress ||
+           options.progress(
+               std::min(1.0, done / std::max(1.0, static_cast<double>(result.input_vertices -
+                                                                      std::min(target, result.input_vertices)))));
+  };
+  const detail::CancelCheck cancel(keep_going, "simplification");
+  if (options.progress) decimater.module(recorder).set_cancel(&cancel);
 
   std::unique_ptr<ProgressObserver> observer;
   if (options.progress && target < result.input_vertices) {
@@ -70,11 +79,11 @@ SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyO
   }
   MESHMORPH_REQUIRE(decimater.initialize(), Error, "OpenMesh's Decimater could not be initialized");
   if (target < result.input_vertices) decimater.decimate_to(target);
-  if (observer && observer->cancelled()) throw CancelledError("simplification was cancelled");
+  if ((observer && observer->cancelled()) || decimater.module(recorder).stopped())
+    throw CancelledError("simplification was cancelled");
 
   result.mesh = detail::from_openmesh(mesh, &result.original_index);
-  result.reached_target = static_cast<std::size_t>(result.mesh.V.rows()) <= target ||
-                          result.input_vertices <= target;
+  result.reached_target = static_cast<std::size_t>(result.mesh.V.rows()) <= target || result.input_vertices <= target;
   return result;
 }
 
