@@ -96,7 +96,9 @@ TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
   std::map<std::string, double> seconds;
   {
     const auto start = Clock::now();
-    const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs);
+    MorphOptions thesis;
+    thesis.method = MorphMethod::kThesis;  // the common method's stages are cancelled by its own code
+    const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs, thesis);
     for (const auto& s : stages) seconds[s] = full.report["seconds"][s].get<double>();
     std::printf("full morph %.1f s:", std::chrono::duration<double>(Clock::now() - start).count());
     for (const auto& s : stages) std::printf(" %s %.2f s", s.c_str(), seconds[s]);
@@ -113,6 +115,7 @@ TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
     for (int attempt = 0;; ++attempt, delay *= 0.5) {
       Canceller canceller;
       MorphOptions options;
+      options.method = MorphMethod::kThesis;
       options.progress = [&](double f, const std::string& s) { return canceller(f, s); };
       Clock::time_point asked = Clock::now();
       std::string asked_in;

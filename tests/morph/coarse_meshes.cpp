@@ -110,6 +110,13 @@ int nearest_direction(const MatrixX3d& V, const Eigen::RowVector3d& p) {
   return static_cast<int>(best);
 }
 
+// The thesis method, named: these cases were found on it, and the default may change.
+MorphOptions thesis() {
+  MorphOptions options;
+  options.method = MorphMethod::kThesis;
+  return options;
+}
+
 double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 double peak_memory_mib() {
   rusage usage{};
@@ -129,7 +136,7 @@ nlohmann::json expect_outcome(const TriangleMesh& s, const TriangleMesh& t, cons
   Outcome got = Outcome::kMorphs;
   std::string message;
   try {
-    const MorphResult m = morph(s.V, s.F, t.V, t.F, pairs);
+    const MorphResult m = morph(s.V, s.F, t.V, t.F, pairs, thesis());
     const Topology kind = validate_mesh(s.V, s.F).topology;
     EXPECT_EQ(validate_mesh(m.source, m.F).topology, kind) << "t = 0";
     EXPECT_EQ(validate_mesh(m.target, m.F).topology, kind) << "t = 1";
@@ -247,7 +254,7 @@ TEST(CoarseMeshes, SwappedTargetsAreRefusedInOneLine) {
 TEST(CoarseMeshes, ScaleDoesNotMatter) {
   const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");
   const std::vector<FeaturePair> pairs{{0, 0, "a"}, {1000, 1000, "b"}, {2000, 2000, "c"}};
-  const nlohmann::json plain = morph(cow.V, cow.F, tri.V, tri.F, pairs).report;
+  const nlohmann::json plain = morph(cow.V, cow.F, tri.V, tri.F, pairs, thesis()).report;
   for (const double scale : {1e-6, 1e6}) {
     const MatrixX3d V = scale * cow.V;
     const nlohmann::json scaled =
@@ -275,7 +282,7 @@ TEST(CoarseMeshes, ZeroAreaFaceIsRefusedInOneLine) {
 // The metamesh's vertex cap is a stated bound: reaching it is an Error naming the stage.
 TEST(CoarseMeshes, MetameshVertexCapIsAnErrorNamingTheStage) {
   const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");
-  MorphOptions options;
+  MorphOptions options = thesis();
   options.metamesh.max_vertices = 3000;  // cow -> triceratops needs about 5,700
   try {
     morph(cow.V, cow.F, tri.V, tri.F, {{0, 0, "a"}, {1000, 1000, "b"}, {2000, 2000, "c"}}, options);

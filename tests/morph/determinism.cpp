@@ -20,8 +20,10 @@ bool same_bytes(const Matrix& a, const Matrix& b) {
 TEST(Determinism, TheSameMorphTwiceIsBitIdentical) {
   const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");
   const std::vector<FeaturePair> pairs{{0, 0, "a"}, {1000, 1000, "b"}, {2000, 2000, "c"}};
-  const MorphResult first = morph(cow.V, cow.F, tri.V, tri.F, pairs);
-  const MorphResult second = morph(cow.V, cow.F, tri.V, tri.F, pairs);
+  MorphOptions options;
+  options.method = MorphMethod::kThesis;
+  const MorphResult first = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
+  const MorphResult second = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
   EXPECT_TRUE(same_bytes(first.F, second.F));
   EXPECT_TRUE(same_bytes(first.source, second.source));
   EXPECT_TRUE(same_bytes(first.target, second.target));

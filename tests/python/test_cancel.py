@@ -47,7 +47,7 @@ def test_cancel_returns_within_half_a_second_in_every_stage(data_dir):
     Vt, Ft = large(data_dir, "triceratops", levels)
     assert api.info(Vs, Fs)["topology"] == "sphere"
     start = time.monotonic()
-    full = api.morph(Vs, Fs, Vt, Ft, PAIRS)
+    full = api.morph(Vs, Fs, Vt, Ft, PAIRS, method="thesis")
     total = time.monotonic() - start
     seconds = full["report"]["seconds"]
 
@@ -69,7 +69,7 @@ def test_cancel_returns_within_half_a_second_in_every_stage(data_dir):
         timer = threading.Timer(moment, ask)
         timer.start()
         try:
-            api.morph(Vs, Fs, Vt, Ft, PAIRS, progress=progress)
+            api.morph(Vs, Fs, Vt, Ft, PAIRS, progress=progress, method="thesis")
             ended = "finished"
         except api.CancelledError:
             ended = "cancelled"

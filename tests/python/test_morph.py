@@ -188,7 +188,7 @@ def test_cli_morph_writes_the_same_bytes_twice(tmp_path, data_dir):
     for run in ("a", "b"):
         out = tmp_path / run
         done = subprocess.run([CLI, "morph", data_dir / "cow.off", data_dir / "triceratops.off", "--pairs", PAIRS,
-                               "--out", out, "--frames", "2"], capture_output=True, text=True)
+                               "--out", out, "--frames", "2", "--method", "thesis"], capture_output=True, text=True)
         assert done.returncode == 0, done.stderr
         report = without_timings(json.loads((out / "report.json").read_text()))
         files = {p.name: p.read_bytes() for p in sorted(out.iterdir()) if p.suffix == ".obj"}
