@@ -240,7 +240,9 @@ def unexpected(context, error):
 
 
 _RUNNING = set()  # the modal bakes in progress (one at a time)
-ABANDON_AFTER_SECONDS = 1.0  # after Esc, how long the modal bake waits for the library to stop
+# After Esc, how long the modal bake waits for the library to stop; it polls the progress callback
+# inside every long loop and stops within 0.5 s (tests/morph/cancel_morph.cpp), so this is a fallback.
+ABANDON_AFTER_SECONDS = 1.0
 
 
 def is_running():
@@ -248,6 +250,12 @@ def is_running():
     return bool(_RUNNING)
 
 
+_printed_stage = [None]
+
+
 def _print_progress(fraction, stage):
-    print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
+    # The library calls this from inside its long loops (every few ms): print each stage once.
+    if stage != _printed_stage[0]:
+        _printed_stage[0] = stage
+        print(f"meshmorph: {fraction:4.0%} {stage}", flush=True)
     return True

@@ -28,15 +28,16 @@ const char* to_string(MorphMethod method);
 struct MorphOptions {
   MorphMethod method = MorphMethod::kCommon;
   CommonTriangulationOptions common;  // its keep_going is set by morph() from `progress`
-  AlignOptions align;         // kThesis
-  MetameshOptions metamesh;   // kThesis
+  AlignOptions align;         // kThesis; its keep_going is set by morph() from `progress`
+  MetameshOptions metamesh;   // kThesis; likewise
   // Each input is repaired before validation (repair_mesh.h): by default the lossless steps (weld seam
   // duplicates, collapse zero-area faces, split non-manifold vertices, keep the largest piece, orient
   // outward); hole filling is asked for (fill_holes: kAll or kAllButLargest both mean "fill", the morph
   // picks which so that both inputs become of one kind). Pairs are given in the inputs' numbers.
   RepairOptions repair;
-  // Called between stages with the fraction done and the stage's name; returning false cancels
-  // (CancelledError).
+  // Called between stages with the fraction done and the stage's name, and from inside each stage's
+  // long loops (through the stage's keep_going, at most every 5 ms, from the stage's worker threads
+  // too: it must be thread-safe); returning false cancels (CancelledError) within 0.5 s.
   std::function<bool(double, const std::string&)> progress;
   // Keep the intermediate meshes in MorphResult::stages, for inspection and previews.
   bool keep_stages = false;
