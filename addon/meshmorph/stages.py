@@ -24,12 +24,14 @@ def collection_name(source_name, target_name):
 def compute_stages(job):
     """{'source_simplified', 'source_map', 'source_aligned', 'target_...'}; each {'vertices', 'faces'}
     (simplified also 'original_index'); *_simplified absent for disk inputs. map and aligned use the
-    input's vertex indexing. They are the stages of the morph itself (api.morph(..., stages=True))."""
+    input's vertex indexing. They are the stages of the thesis method's morph (api.morph(..., stages=True,
+    method="thesis")), whatever the bake's method: the common method's own stage, its triangulation in
+    both domains, has no input vertices to mark the pairs on (it is in the CLI's --stages)."""
     api = bake._load_api()
     try:
         return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
                          stages=True, progress=bake._print_progress if bpy.app.background else None,
-                         repair=job.repair)["stages"]
+                         repair=job.repair, method="thesis")["stages"]
     except (api.Error, ValueError) as error:
         raise bake.BakeError(bake._named(str(error), job)) from error
 

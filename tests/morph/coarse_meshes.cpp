@@ -111,9 +111,12 @@ int nearest_direction(const MatrixX3d& V, const Eigen::RowVector3d& p) {
 }
 
 // The thesis method, named: these cases were found on it, and the default may change.
+// The thesis path on the meshes as they are: the repairs (on by default) would mend the zero-area face
+// and check the pairs before the kinds are compared (tests/repair has their cases).
 MorphOptions thesis() {
   MorphOptions options;
   options.method = MorphMethod::kThesis;
+  options.repair = parse_repair_level("none");
   return options;
 }
 

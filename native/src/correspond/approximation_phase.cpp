@@ -115,17 +115,6 @@ Vec3 domain_point(bool onto_unit, const Vec3& p, const Vec3& q, const Vec3& r, c
   return x;
 }
 
-// Whether the lifted face faces against the target face under its centre in the domain.
-bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& target,
-                   const std::vector<SurfacePoint>& on_target, const std::vector<Vec3>& y, std::size_t f) {
-  const Face& face = T.faces[f];
-  const Vec3 n = (y[face[1]] - y[face[0]]).cross(y[face[2]] - y[face[0]]);
-  Vec3 centre = (E[face[0]] + E[face[1]] + E[face[2]]) / 3.0;
-  if (T.sphere) centre.normalize();
-  const SurfacePoint p = target.locate(centre, on_target[face[0]].face);
-  return n.dot(target.normal(p.face)) < 0;
-}
-
 // Splits T where face f is furthest from the input: at that input vertex (inside the face), or at that
 // crossing (on its edge), in both embeddings at the same barycentric point, so the lifted face passes
 // through the input there. A point close to an edge goes onto the edge (no sliver beside it), and
@@ -178,6 +167,16 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
 
 }  // namespace
 
+bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                   const Face& face) {
+  const std::vector<Vec3>& y = lifted.x;
+  const Vec3 n = (y[face[1]] - y[face[0]]).cross(y[face[2]] - y[face[0]]);
+  Vec3 centre = (E[face[0]] + E[face[1]] + E[face[2]]) / 3.0;
+  if (T.sphere) centre.normalize();
+  const SurfacePoint p = input.locate(centre, lifted.on[face[0]].face);
+  return n.dot(input.normal(p.face)) < 0;
+}
+
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l) {
   // Vertices already lifted keep their point; a new one starts its search at the face it was given.
   const std::size_t n = static_cast<std::size_t>(T.vertices()), known = l.x.size();
@@ -226,12 +225,14 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     against_t.resize(T.faces.size(), 0);
     detail::parallel_for(T.faces.size(), [&](std::size_t f) {
       if (!dirty[f]) return;
-      against_s[f] = faces_against(T, T.a, source, on_source.on, on_source.x, f);
-      against_t[f] = faces_against(T, T.b, target, on_target.on, on_target.x, f);
+      against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
+      against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
     });
     before = T.faces;
     // Faces over, worst first (by the larger of their two errors in units of the tolerance).
     std::vector<std::pair<double, int>> over;
+    std::vector<int> facing;  // within the tolerance but facing against an input
+    std::vector<char> target_side(T.faces.size(), 0);  // the side whose worst point a split follows
     report.source_max_error = report.max_error_percent = 0;
     report.source_faces_facing_against = report.faces_facing_against = 0;
     for (std::size_t f = 0; f < T.faces.size(); ++f) {
@@ -239,19 +240,33 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
       report.source_faces_facing_against += against_s[f];
       report.faces_facing_against += against_t[f];
-      // Facing is reported, not refined on: where an input's own faces turn sharply (cow has 8 facing
-      // against their neighbours), splitting would not end.
-      const double ratio = std::max(ws[f].error / source_tolerance, wt[f].error / target_tolerance);
-      if (ratio > 1) over.emplace_back(-ratio, static_cast<int>(f));
+      const double rs = ws[f].error / source_tolerance, rt = wt[f].error / target_tolerance;
+      if (std::max(rs, rt) > 1) {
+        over.emplace_back(-std::max(rs, rt), static_cast<int>(f));
+        target_side[f] = rt >= rs;
+        continue;
+      }
+      // A face within the tolerance that faces against its input lies folded over on the surface: it
+      // holds input structure (a face of T inside one input face lifts flat onto it, the same way
+      // round), and a split there takes it apart. Only splits at worst points, in their rounds: where
+      // an input's own faces turn sharply (cow has 8 facing against their neighbours), bisection would
+      // not end.
+      const bool against_target = against_t[f] && wt[f].kind != WorstPoint::kNone;
+      if (options.insert_worst_points && report.rounds < kInsertionRounds &&
+          (against_target || (against_s[f] && ws[f].kind != WorstPoint::kNone))) {
+        facing.push_back(static_cast<int>(f));
+        target_side[f] = against_target;
+      }
     }
     report.faces_over = over.size();
-    if (over.empty() || report.rounds >= kMaxRounds) break;
+    if ((over.empty() && facing.empty()) || report.rounds >= kMaxRounds) break;
     if (T.vertices() >= max_vertices) {
       report.capped = true;
       break;
     }
     ++report.rounds;
     std::sort(over.begin(), over.end());
+    for (const int f : facing) over.emplace_back(0.0, f);  // after every face over the tolerance
     EdgeFaces edges(T.faces);
     std::vector<char> touched(T.faces.size(), 0);
     const int vertices_before = T.vertices();
@@ -266,7 +281,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     for (const auto& [ratio, f] : over) {
       if (T.vertices() >= max_vertices) break;
       if (touched[f]) continue;  // changed by a split before in this round: measured again next round
-      const bool on_target_side = wt[f].error / target_tolerance >= ws[f].error / source_tolerance;
+      const bool on_target_side = target_side[f];
+      const bool tolerance_over = ratio < 0;
       const std::vector<Vec3>& E = on_target_side ? T.b : T.a;
       const Face face = T.faces[f];
       if (options.insert_worst_points && report.rounds <= kInsertionRounds &&
@@ -274,6 +290,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         ++report.point_insertions;
         continue;
       }
+      if (!tolerance_over) continue;
       // Otherwise longest-edge bisection in the domain of the side over: it keeps the shapes bounded and
       // the faces shrinking, which lengths on the surface do not where a map squeezes much surface into
       // little domain.

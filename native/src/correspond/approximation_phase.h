@@ -27,6 +27,10 @@ struct Lifting {
 // input; l.on[i].face, where given, is the face its search starts from.
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l);
 
+// Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre.
+bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                   const Face& face);
+
 struct RefineOptions {
   bool insert_worst_points = true;  // split at each face's worst point; false: longest-edge bisection only
   bool flips = true;                // flip toward the diagonal that follows both surfaces (edge_flips.h)

@@ -76,6 +76,15 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
     if (smallest_angle({&on_source.x, &on_target.x}, new_faces) <
         std::min(kSmallestSurfaceAngle, smallest_angle({&on_source.x, &on_target.x}, old_faces)))
       return;
+    // Nor does it turn a face against its input (a thin face can lie within the tolerance of the
+    // surface and still be folded over on it).
+    const auto against = [&](const std::vector<Face>& faces) {
+      int n = 0;
+      for (const Face& f : faces)
+        n += faces_against(T, T.a, source, on_source, f) + faces_against(T, T.b, target, on_target, f);
+      return n;
+    };
+    if (against(new_faces) > against(old_faces)) return;
     const double other =
         edge_deviation(T, q.w, q.z, source, target, on_source, on_target, source_tolerance, target_tolerance);
     if (other < kBetterBy * now) candidates[e] = {u, v, now - other};
