@@ -27,6 +27,8 @@ cmake --build build -j"$jobs"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHMORPH_SANITIZE=ON \
   -DMESHMORPH_PYTHON=OFF -DMESHMORPH_BENCH=OFF
 cmake --build build-asan -j"$jobs"
+# Under the sanitizers everything but the long tests (cancelling at 20 moments, whose latencies a 10x
+# slower build cannot meet) and the primitive bed (216 morphs, 4 minutes in Release): both run above.
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --output-on-failure --no-tests=error -j"$jobs")
+  ctest --output-on-failure --no-tests=error -j"$jobs" -LE long -E PrimitiveBed)
 echo "test.sh: all tests passed"
