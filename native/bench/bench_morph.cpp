@@ -625,7 +625,7 @@ std::string optional_number(double value, const char* format) {
 }
 
 void print_table_header(const Options& options) {
-  std::printf("== Table VI.1 form: meshmorph::morph with default options (median of %d) ==\n", options.repeat);
+  std::printf("== Table VI.1 form: meshmorph::morph, MorphMethod::kThesis, default options otherwise (median of %d) ==\n", options.repeat);
   std::printf("pairs: cow -> triceratops from examples/cow_triceratops.json (7 hand-picked: snout, tail, 4 feet,\n");
   std::printf("  horn); every other case: automatic extremal pairs (each mesh in its PCA frame by\n");
   std::printf("  meshmorph::compute_normalization, the vertex farthest along +-x, +-y, +-z, each kept only if\n");
