@@ -3,14 +3,15 @@ add-on itself, as an animator would in the Morph tab.
 
 The meshes are imported as objects (Y-up files to Z-up, as batch.py does) and scaled to one size by
 object scale, since in world space the add-on morphs what the scene shows; the pairs go on the
-source object; meshmorph.bake makes the result (shape keys Basis and Target driven by its keyframed
+source object; meshmorph.bake makes the result (shape keys Basis, 8 in-betweens and Target driven by its keyframed
 "morph" property, frames 1-61) and meshmorph.stage_previews the stages. The .blend is saved with the
 inputs hidden, so that opening it and pressing play shows the morph.
 
 The picture is a contact sheet of renders (Workbench): top row the source, both aligned sphere maps
 with the pairs marked, the target; bottom row the baked result itself at frames 1, 16, 31, 46, 61,
-labelled with the Target shape key's value Blender evaluates at that frame (t = 0, .25, .5, .75, 1:
-the demo asks for linear keys through Blender's keyframe preference).
+labelled with the morph control's value Blender evaluates at that frame (t = 0, .25, .5, .75, 1:
+the demo asks for linear keys through Blender's keyframe preference); the in-between shape keys it
+drives give the as-rigid-as-possible path.
 
 blender -b --factory-startup --python tools/demo_scene.py -- --meshes A.off B.off --pairs P.json --out DIR
 """
@@ -90,13 +91,13 @@ def set_frame(scene, frame):
     scene.frame_set(int(math.floor(frame)), subframe=frame - math.floor(frame))
 
 
-def frame_where(scene, key, t):
-    """The frame (with subframe) where the keyframed morph reaches t; leaves the scene there."""
+def frame_where(scene, value, t):
+    """The frame (with subframe) where the keyframed morph control, value(), reaches t; leaves the scene there."""
     low, high = float(FRAMES[0]), float(FRAMES[1])
     for _ in range(30):  # bisection: the keyed curve rises monotonically from 0 to 1
         middle = 0.5 * (low + high)
         set_frame(scene, middle)
-        low, high = (middle, high) if key.value < t else (low, middle)
+        low, high = (middle, high) if value() < t else (low, middle)
     frame = FRAMES[0] if t <= 0 else FRAMES[1] if t >= 1 else 0.5 * (low + high)
     set_frame(scene, frame)
     return frame
@@ -192,14 +193,16 @@ def main():
         top.append(render_tile(scene, camera, [target], tiles / "target.png"))
 
         bottom = []
-        key = morph.data.shape_keys.key_blocks["Target"]
+        # The morph control (the object's "morph" property) is t; the shape keys it drives (Target and
+        # the in-betweens) follow the interpolation's path.
+        control = lambda: float(morph["morph"])
         low, high = world_bounds([morph])
         for t in (0.0, 0.25, 0.5, 0.75, 1.0):
-            frame = frame_where(scene, key, t)
-            label = add_label(scene, f"t = {key.value:.2f}   frame {frame:.1f}",
+            frame = frame_where(scene, control, t)
+            label = add_label(scene, f"t = {control():.2f}   frame {frame:.1f}",
                               (0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]), low[2] - 0.3))
             bottom.append(render_tile(scene, camera, [morph, label], tiles / f"frame_{frame}.png"))
-            print(f"demo: frame {frame:.2f}: Target = {key.value:.3f}")
+            print(f"demo: frame {frame:.2f}: morph = {control():.3f}")
             bpy.data.objects.remove(label)
         save_png([np.concatenate(top, axis=1), np.concatenate(bottom, axis=1)], out / "demo.png")
 
