@@ -23,9 +23,9 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         column.prop(settings, "frame_end", text="End")
         layout.prop(settings, "space")
         layout.prop(settings, "use_modifiers")
-        layout.prop(settings, "method")
         layout.prop(settings, "repair")
-        if settings.method == "COMMON":
+        layout.prop(settings, "method")
+        if settings.method == "COMMON":  # the tolerance is the common method's
             layout.prop(settings, "tolerance")
         layout.prop(settings, "interpolation")
         layout.prop(settings, "in_betweens")
