@@ -61,11 +61,17 @@ SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyO
   decimater.module(quadric).unset_max_err();
   decimater.module(normal_flipping).set_max_normal_deviation(options.max_normal_deviation_degrees);
   decimater.module(recorder).set_sink(&result.collapses);
+  // The caller's callback, asked from two places (the observer after collapses, the cancel check
+  // between them): once it has said stop it is not asked again.
+  bool told_to_stop = false;
+  const std::function<bool(double)> ask = [&](double fraction) {
+    if (!told_to_stop && !options.progress(fraction)) told_to_stop = true;
+    return !told_to_stop;
+  };
   const std::function<bool()> keep_going = [&] {
     const double done = static_cast<double>(result.collapses.size());
     return !options.progress ||
-           options.progress(
-               std::min(1.0, done / std::max(1.0, static_cast<double>(result.input_vertices -
+           ask(std::min(1.0, done / std::max(1.0, static_cast<double>(result.input_vertices -
                                                                       std::min(target, result.input_vertices)))));
   };
   const detail::CancelCheck cancel(keep_going, "simplification");
@@ -74,7 +80,7 @@ SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyO
   std::unique_ptr<ProgressObserver> observer;
   if (options.progress && target < result.input_vertices) {
     const std::size_t total = result.input_vertices - target;
-    observer = std::make_unique<ProgressObserver>(std::max<std::size_t>(total / 100, 1), total, options.progress);
+    observer = std::make_unique<ProgressObserver>(std::max<std::size_t>(total / 100, 1), total, ask);
     decimater.set_observer(observer.get());
   }
   MESHMORPH_REQUIRE(decimater.initialize(), Error, "OpenMesh's Decimater could not be initialized");
