@@ -48,6 +48,7 @@ add_library(meshmorph_core STATIC
   src/correspond/symmetric_dirichlet.cpp
   src/correspond/common_mesh.cpp
   src/correspond/barrier_newton.cpp
+  src/correspond/landmark_cage.cpp
   src/correspond/landmark_phase.cpp
   src/correspond/map_walk.cpp
   src/correspond/coarse_domain.cpp

@@ -54,6 +54,17 @@ TEST(CommonTriangulation, IdenticalInputsWithExactPairsGiveTheIdentity) {
   const MorphResult r = common_morph(ico, ico, pairs);
   expect_certified(r);
   EXPECT_LT((r.source - r.target).cwiseAbs().maxCoeff(), 1e-6 * diagonal(ico.V));
+  // And both ends are the input itself (1e-6 of the diagonal is 1e-4 %), densely measured.
+  EXPECT_LT(measure_fidelity(r.source, r.F, ico.V, ico.F).hausdorff_percent, 1e-4);
+  EXPECT_LT(measure_fidelity(r.target, r.F, ico.V, ico.F).hausdorff_percent, 1e-4);
+}
+
+TEST(CommonTriangulation, OnePairOnIdenticalInputsIsTheIdentityToo) {
+  // One pair leaves the turn about it free; the shortest rotation (none) must be the one taken.
+  const TriangleMesh ico = test::icosphere(3);
+  const MorphResult r = common_morph(ico, ico, {{17, 17, "a"}});
+  expect_certified(r);
+  EXPECT_LT(measure_fidelity(r.target, r.F, ico.V, ico.F).hausdorff_percent, 1e-4);
 }
 
 TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {

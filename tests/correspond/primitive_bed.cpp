@@ -198,59 +198,18 @@ std::string case_name(const std::string& s, const std::string& t, std::size_t n)
   return s + " -> " + t + ", " + std::to_string(n) + (n == 1 ? " pair" : " pairs");
 }
 
-// What fails today, found by running this bed on 2026-12-16 (main at 63cc5d4, and the same 44 again at
-// fb58129 with its new approximation phase): these run and print, but
-// are not held to the checks until the method is fixed (see the file's comment). Two kinds:
-//  - "not the identity": two identical meshes with exact pairs give a T that is as far from the input
-//    as the tolerance allows (0.17-0.25 % of the diagonal, dense Hausdorff), not within 1e-6;
-//  - "could not be brought together": the landmark phase gives up ("the feature pairs ... could not be
-//    brought together without folding the map"), every time with the cone and 6 or 8 pairs.
+// What fails today (main on 2026-12-16, after T starts as the source's map where the rotation aligns
+// the landmarks, and the landmark cage): these run and print, but are not held to the checks until the
+// method is fixed (see the file's comment). The landmark phase gives up on them ("the feature pairs ...
+// could not be brought together without folding the map"): the cone's 6 or 8 landmarks, whose hull
+// triangulation folds at the other mesh's landmarks even after flips, so the cage does not hold, and
+// the RBF increments stall. (Before: 36 identity cases within the tolerance only, and 8 cone cases.)
 const std::map<std::string, std::string>& known_failing() {
   static const std::map<std::string, std::string> cases = {
-      {"cube -> cube, 1 pair", "not the identity"},
-      {"cube -> cube, 2 pairs", "not the identity"},
-      {"cube -> cube, 3 pairs", "not the identity"},
-      {"cube -> cube, 4 pairs", "not the identity"},
-      {"cube -> cube, 6 pairs", "not the identity"},
-      {"cube -> cube, 8 pairs", "not the identity"},
       {"cube -> cone, 6 pairs", "could not be brought together"},
-      {"uv_sphere -> uv_sphere, 1 pair", "not the identity"},
-      {"uv_sphere -> uv_sphere, 2 pairs", "not the identity"},
-      {"uv_sphere -> uv_sphere, 3 pairs", "not the identity"},
-      {"uv_sphere -> uv_sphere, 4 pairs", "not the identity"},
-      {"uv_sphere -> uv_sphere, 6 pairs", "not the identity"},
-      {"uv_sphere -> uv_sphere, 8 pairs", "not the identity"},
-      {"icosphere -> icosphere, 1 pair", "not the identity"},
-      {"icosphere -> icosphere, 2 pairs", "not the identity"},
-      {"icosphere -> icosphere, 3 pairs", "not the identity"},
-      {"icosphere -> icosphere, 4 pairs", "not the identity"},
-      {"icosphere -> icosphere, 6 pairs", "not the identity"},
-      {"icosphere -> icosphere, 8 pairs", "not the identity"},
       {"icosphere -> cone, 6 pairs", "could not be brought together"},
       {"icosphere -> cone, 8 pairs", "could not be brought together"},
-      {"cylinder_ngon -> cylinder_ngon, 1 pair", "not the identity"},
-      {"cylinder_ngon -> cylinder_ngon, 2 pairs", "not the identity"},
-      {"cylinder_ngon -> cylinder_ngon, 3 pairs", "not the identity"},
-      {"cylinder_ngon -> cylinder_ngon, 4 pairs", "not the identity"},
-      {"cylinder_ngon -> cylinder_ngon, 6 pairs", "not the identity"},
-      {"cylinder_ngon -> cylinder_ngon, 8 pairs", "not the identity"},
-      {"cylinder_ngon -> cone, 6 pairs", "could not be brought together"},
-      {"cylinder_ngon -> cone, 8 pairs", "could not be brought together"},
-      {"cylinder_fan -> cylinder_fan, 1 pair", "not the identity"},
-      {"cylinder_fan -> cylinder_fan, 2 pairs", "not the identity"},
-      {"cylinder_fan -> cylinder_fan, 3 pairs", "not the identity"},
-      {"cylinder_fan -> cylinder_fan, 4 pairs", "not the identity"},
-      {"cylinder_fan -> cylinder_fan, 6 pairs", "not the identity"},
-      {"cylinder_fan -> cylinder_fan, 8 pairs", "not the identity"},
-      {"cylinder_fan -> cone, 6 pairs", "could not be brought together"},
-      {"cylinder_fan -> cone, 8 pairs", "could not be brought together"},
       {"cone -> icosphere, 8 pairs", "could not be brought together"},
-      {"cone -> cone, 1 pair", "not the identity"},
-      {"cone -> cone, 2 pairs", "not the identity"},
-      {"cone -> cone, 3 pairs", "not the identity"},
-      {"cone -> cone, 4 pairs", "not the identity"},
-      {"cone -> cone, 6 pairs", "not the identity"},
-      {"cone -> cone, 8 pairs", "not the identity"},
   };
   return cases;
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -31,28 +32,67 @@ bool certified(const CommonMesh& T, const std::vector<Vec3>& embedding, const Ma
   return std::abs(check_sphere_embedding(rows_of(embedding), F).total_signed_area - 4 * M_PI) < 1e-6;
 }
 
-// The coarse triangulation with the source's landmarks as vertices; its target embedding the source's
-// domain turned toward the target's landmarks (a rotation folds nothing).
+// The source's own map as T, in T's domain: exact at t = 0 by construction. Empty when carrying it over
+// would fold a face (the disk's ray stretch can turn a sliver of the map).
+CommonMesh source_map_triangulation(const correspond::InputMap& source, bool sphere) {
+  CommonMesh T;
+  T.sphere = sphere;
+  const MatrixX3i& F = source.F();
+  for (Eigen::Index f = 0; f < F.rows(); ++f) T.faces.push_back({F(f, 0), F(f, 1), F(f, 2)});
+  for (Eigen::Index i = 0; i < source.S().rows(); ++i) T.a.push_back(source.from_map(source.S().row(i).transpose()));
+  T.rim.assign(T.a.size(), 0);
+  if (!sphere) {
+    correspond::EdgeFaces edges(T.faces);
+    for (const correspond::Face& face : T.faces)
+      for (int k = 0; k < 3; ++k)
+        if (edges.of(face[k], face[(k + 1) % 3])[1] < 0) T.rim[face[k]] = T.rim[face[(k + 1) % 3]] = 1;
+    for (int i = 0; i < T.vertices(); ++i)
+      if (T.rim[i]) T.a[i].normalize();
+  }
+  T.b = T.a;
+  if (!correspond::all_positive(T, T.a)) return {};
+  return T;
+}
+
+// T with the source's landmarks as vertices; its target embedding the source's domain turned toward the
+// target's landmarks (a rotation folds nothing).
+// Where that rotation alone already puts every landmark on its partner (two copies of one mesh, a single
+// pair), nothing is left for the landmark phase to move, and T is the source's map itself: its t = 0
+// shape is then the source exactly, and two identical inputs give the identity. Otherwise T is the coarse
+// domain triangulation (see coarse_domain.h for why not the map: the landmark pull stalls on it).
 // Landmark positions are in T's domain: the maps' own points carried by from_map (the identity on the
 // sphere; on the disk from the map's rim polygon to the unit circle).
 CommonMesh initial_triangulation(const correspond::InputMap& source, const correspond::InputMap& target, bool sphere,
                                  const std::vector<FeaturePair>& pairs, std::vector<Landmark>& landmarks) {
   const MatrixX3d& Ps = source.S();
   const MatrixX3d& Pt = target.S();
-  CommonMesh T = correspond::coarse_domain(sphere);
   std::vector<Vec3> sources, goals;
   for (const FeaturePair& p : pairs) {
     sources.push_back(source.from_map(Ps.row(p.source).transpose()));
     goals.push_back(target.from_map(Pt.row(p.target).transpose()));
   }
-  const std::vector<int> vertices = correspond::insert_points(T, sources);
   Eigen::MatrixX3d A(static_cast<Eigen::Index>(pairs.size()), 3), B(static_cast<Eigen::Index>(pairs.size()), 3);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     A.row(static_cast<Eigen::Index>(k)) = sources[k].transpose();
     B.row(static_cast<Eigen::Index>(k)) = goals[k].transpose();
   }
   const Eigen::Matrix3d R = detail::best_rotation(A, B, sphere);
+  constexpr double kAligned = 1e-9;  // domain units: rounding of the rotation, not a distance to travel
+  double gap = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) gap = std::max(gap, (R * sources[k] - goals[k]).norm());
+  CommonMesh T;
+  std::vector<int> vertices;
+  if (gap <= kAligned) T = source_map_triangulation(source, sphere);
+  if (!T.faces.empty()) {
+    for (const FeaturePair& p : pairs) vertices.push_back(p.source);
+  } else {
+    T = correspond::coarse_domain(sphere);
+    vertices = correspond::insert_points(T, sources);
+  }
   for (int i = 0; i < T.vertices(); ++i) T.b[i] = sphere ? Vec3((R * T.a[i]).normalized()) : Vec3(R * T.a[i]);
+  if (!sphere)
+    for (int i = 0; i < T.vertices(); ++i)
+      if (T.rim[i]) T.b[i].normalize();
   for (std::size_t k = 0; k < pairs.size(); ++k) landmarks.push_back({vertices[k], goals[k], false});
   return T;
 }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 
+#include "correspond/landmark_cage.h"
 #include "correspond/symmetric_dirichlet.h"
 #include "detail/orientation.h"
 #include "meshmorph/error.h"
@@ -85,6 +86,20 @@ Vec3 into_domain(const CommonMesh& T, int i, Vec3 p) {
   return p;
 }
 
+// The landmark cage's map of the whole embedding, every landmark onto its goal (see landmark_cage.h);
+// empty where the cage does not hold (the disk, fewer than four landmarks, an incompatible set).
+std::vector<Vec3> cage_motion(const CommonMesh& T, const std::vector<Landmark>& landmarks) {
+  if (!T.sphere) return {};
+  std::vector<Vec3> now, goals;
+  for (const Landmark& l : landmarks) now.push_back(T.b[l.vertex]), goals.push_back(l.goal);
+  const auto cage = LandmarkCage::build(now, goals);
+  if (!cage) return {};
+  std::vector<Vec3> out(T.b.size());
+  for (int i = 0; i < T.vertices(); ++i) out[i] = (*cage)(T.b[i]);
+  for (std::size_t k = 0; k < landmarks.size(); ++k) out[landmarks[k].vertex] = goals[k];
+  return out;
+}
+
 // The smooth motion that takes the free landmarks to `goals`: the thesis's RBF field (CTPS C2a,
 // support radius 2), fitted to the free landmarks and to the arrived ones (which stay).
 std::vector<Vec3> proposed_motion(const CommonMesh& T, const std::vector<Landmark>& landmarks,
@@ -138,6 +153,18 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
         if (!l.fixed) try_snap(T, l, around[l.vertex]);
     if (std::all_of(landmarks.begin(), landmarks.end(), [](const Landmark& l) { return l.fixed; })) break;
     const double gap = largest_gap(T, landmarks);
+    {
+      // The whole way at once, where the cage's motion folds no face of T. (Used for the increments
+      // too it did worse: a cage at an intermediate goal can lead where the final one no longer holds.)
+      CommonMesh candidate = T;
+      candidate.b = cage_motion(T, landmarks);
+      if (!candidate.b.empty() && all_positive(candidate, candidate.b)) {
+        T.b = std::move(candidate.b);
+        for (Landmark& l : landmarks) l.fixed = true;
+        ++report.iterations;
+        break;
+      }
+    }
     // This increment's goals: every free landmark the same fraction of its remaining way.
     const double fraction = std::min(1.0, increment / gap);
     std::vector<Vec3> goals;

@@ -22,7 +22,8 @@ struct Landmark {
 // Called inside the loops; returning false cancels (CancelledError).
 using KeepGoing = std::function<bool()>;
 
-// Phase 1. Moves T.b until every landmark is exactly at its goal, in increments: each proposes a smooth
+// Phase 1. Moves T.b until every landmark is exactly at its goal: at once where the landmark cage's map
+// (landmark_cage.h) folds no face of T, else in increments: each proposes a smooth
 // motion of the whole embedding that carries the landmarks part of the way (the thesis's RBF field),
 // and where that motion would fold, the embedding is pulled toward it under the symmetric Dirichlet
 // barrier instead (the motion as a soft goal, relative to the embedding before the increment), so it

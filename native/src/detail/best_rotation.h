@@ -4,6 +4,7 @@
 // landmarks for free; in the disk it turns about the z axis only.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -20,6 +21,12 @@ inline Eigen::Matrix3d best_rotation(const Eigen::MatrixX3d& A, const Eigen::Mat
     return R;
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // One point (or points all on one line through the centre) leaves the turn about that line free,
+  // and Kabsch then picks any: take the shortest rotation, the identity where A already is B.
+  if (svd.singularValues()(1) <= 1e-12 * svd.singularValues()(0)) {
+    const Eigen::Vector3d a = A.colwise().sum().transpose(), b = B.colwise().sum().transpose();
+    if (a.norm() > 0 && b.norm() > 0) return Eigen::Quaterniond::FromTwoVectors(a, b).toRotationMatrix();
+  }
   Eigen::Matrix3d V = svd.matrixV();
   if ((V * svd.matrixU().transpose()).determinant() < 0) V.col(2) *= -1;  // a reflection would turn the map inside out
   return V * svd.matrixU().transpose();
