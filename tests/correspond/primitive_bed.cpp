@@ -198,19 +198,12 @@ std::string case_name(const std::string& s, const std::string& t, std::size_t n)
   return s + " -> " + t + ", " + std::to_string(n) + (n == 1 ? " pair" : " pairs");
 }
 
-// What fails today (main on 2026-12-16, after T starts as the source's map where the rotation aligns
-// the landmarks, and the landmark cage): these run and print, but are not held to the checks until the
-// method is fixed (see the file's comment). The landmark phase gives up on them ("the feature pairs ...
-// could not be brought together without folding the map"): the cone's 6 or 8 landmarks, whose hull
-// triangulation folds at the other mesh's landmarks even after flips, so the cage does not hold, and
-// the RBF increments stall. (Before: 36 identity cases within the tolerance only, and 8 cone cases.)
+// What fails today: nothing (main on 2026-12-16). A case listed here runs and prints but is not held to
+// the checks until the method is fixed (see the file's comment). Before this date's fixes: 36 identity
+// cases within the tolerance only (T now starts as the source's map where the rotation aligns the
+// landmarks), and 8 cone cases where the landmark phase gave up (now carried by the landmark cage).
 const std::map<std::string, std::string>& known_failing() {
-  static const std::map<std::string, std::string> cases = {
-      {"cube -> cone, 6 pairs", "could not be brought together"},
-      {"icosphere -> cone, 6 pairs", "could not be brought together"},
-      {"icosphere -> cone, 8 pairs", "could not be brought together"},
-      {"cone -> icosphere, 8 pairs", "could not be brought together"},
-  };
+  static const std::map<std::string, std::string> cases = {};
   return cases;
 }
 

@@ -25,6 +25,10 @@ class LandmarkCage {
   // The image of the unit vector p.
   Vec3 operator()(const Vec3& p) const;
 
+  // The cage's triangles, as indices into `from` (counter-clockwise seen from outside). Each is mapped
+  // linearly, so a triangulation whose every face lies inside one of them maps without a fold.
+  const std::vector<std::array<int, 3>>& triangles() const { return triangles_; }
+
  private:
   std::vector<Vec3> from_, to_;
   std::vector<std::array<int, 3>> triangles_;  // counter-clockwise seen from outside

@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 #include "correspond/landmark_cage.h"
 #include "correspond/symmetric_dirichlet.h"
@@ -86,18 +89,85 @@ Vec3 into_domain(const CommonMesh& T, int i, Vec3 p) {
   return p;
 }
 
-// The landmark cage's map of the whole embedding, every landmark onto its goal (see landmark_cage.h);
-// empty where the cage does not hold (the disk, fewer than four landmarks, an incompatible set).
-std::vector<Vec3> cage_motion(const CommonMesh& T, const std::vector<Landmark>& landmarks) {
-  if (!T.sphere) return {};
+std::optional<LandmarkCage> landmark_cage(const CommonMesh& T, const std::vector<Landmark>& landmarks) {
+  if (!T.sphere) return std::nullopt;
   std::vector<Vec3> now, goals;
   for (const Landmark& l : landmarks) now.push_back(T.b[l.vertex]), goals.push_back(l.goal);
-  const auto cage = LandmarkCage::build(now, goals);
-  if (!cage) return {};
-  std::vector<Vec3> out(T.b.size());
-  for (int i = 0; i < T.vertices(); ++i) out[i] = (*cage)(T.b[i]);
-  for (std::size_t k = 0; k < landmarks.size(); ++k) out[landmarks[k].vertex] = goals[k];
-  return out;
+  return LandmarkCage::build(now, goals);
+}
+
+// Where the great-circle arc p-q crosses the edge u-v of T in the b embedding: the fraction of the
+// way along the chord from b[u] to b[v]; -1 where they do not cross (touching at an end is no crossing).
+double arc_crossing(const Vec3& p, const Vec3& q, const Vec3& u, const Vec3& v) {
+  const Vec3 n = p.cross(q), m = u.cross(v);
+  const double su = n.dot(u), sv = n.dot(v), sp = m.dot(p), sq = m.dot(q);
+  if (!((su > 0 && sv < 0) || (su < 0 && sv > 0)) || !((sp > 0 && sq < 0) || (sp < 0 && sq > 0))) return -1;
+  if ((p + q).dot(u + v) <= 0) return -1;  // the two great circles meet on the far side
+  return su / (su - sv);
+}
+
+// Makes every edge of the cage a chain of T's edges in the b embedding: each edge of T that the cage
+// edge's arc crosses is split where it crosses (at the same fraction of its chord in a). Then no face
+// of T straddles a crease of the cage's map, whose motion is linear on each face and so folds none.
+// Splits that the exact test finds would leave a face not positive are skipped. Returns the splits.
+int conform_to_cage(CommonMesh& T, const std::vector<Landmark>& landmarks, const LandmarkCage& cage) {
+  std::set<std::pair<int, int>> cage_edges;
+  for (const auto& t : cage.triangles())
+    for (int k = 0; k < 3; ++k)
+      cage_edges.insert(std::minmax(landmarks[t[k]].vertex, landmarks[t[(k + 1) % 3]].vertex));
+  int splits = 0;
+  for (const auto& [i, j] : cage_edges) {
+    const Vec3 p = T.b[i], q = T.b[j];
+    std::vector<std::pair<std::pair<int, int>, double>> crossed;
+    {
+      std::set<std::pair<int, int>> seen;
+      for (const Face& f : T.faces)
+        for (int k = 0; k < 3; ++k) {
+          const auto e = std::minmax(f[k], f[(k + 1) % 3]);
+          if (e.first == i || e.first == j || e.second == i || e.second == j || !seen.insert(e).second) continue;
+          const double mu = arc_crossing(p, q, T.b[e.first], T.b[e.second]);
+          if (mu > 0 && mu < 1) crossed.push_back({e, mu});
+        }
+    }
+    EdgeFaces edges(T.faces);
+    for (const auto& [e, mu] : crossed) {
+      const auto [u, v] = e;
+      const Vec3 a = (T.a[u] + mu * (T.a[v] - T.a[u])).normalized();
+      const Vec3 b = (T.b[u] + mu * (T.b[v] - T.b[u])).normalized();
+      if (!split_keeps_positive(T, edges, u, v, a, b)) continue;
+      split_edge_at(T, edges, u, v, a, b);
+      ++splits;
+    }
+  }
+  return splits;
+}
+
+// Carries every landmark onto its goal at once by the cage's motion (see landmark_cage.h), where it
+// folds no face of T, or none once T follows the cage's edges (conform_to_cage: the faces it folds
+// straddle a crease of the map, which no amount of subdividing straightens). Returns whether it did.
+bool carry_by_cage(CommonMesh& T, std::vector<Landmark>& landmarks, bool& conformed, PhaseReport& report) {
+  const auto cage = landmark_cage(T, landmarks);
+  if (!cage) return false;
+  const auto motion = [&] {
+    std::vector<Vec3> out(T.b.size());
+    for (int i = 0; i < T.vertices(); ++i) out[i] = (*cage)(T.b[i]);
+    for (std::size_t k = 0; k < landmarks.size(); ++k) out[landmarks[k].vertex] = landmarks[k].goal;
+    return out;
+  };
+  CommonMesh candidate = T;
+  candidate.b = motion();
+  if (!all_positive(candidate, candidate.b)) {
+    if (conformed) return false;  // once per phase: the landmarks have moved since
+    conformed = true;
+    report.edge_splits += conform_to_cage(T, landmarks, *cage);
+    candidate = T;
+    candidate.b = motion();
+    if (!all_positive(candidate, candidate.b)) return false;
+  }
+  T.b = std::move(candidate.b);
+  for (Landmark& l : landmarks) l.fixed = true;
+  ++report.iterations;
+  return true;
 }
 
 // The smooth motion that takes the free landmarks to `goals`: the thesis's RBF field (CTPS C2a,
@@ -143,9 +213,10 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
   constexpr double kLargestIncrement = 0.25;  // in the domain's units (chord lengths)
   double increment = kLargestIncrement;
   int remeshing = 0, increments = 0;
-  auto around = faces_around(T);
+  bool conformed = false;  // T made to follow the cage's edges (once)
   while (increments++ < kMaxIncrements) {
     check_cancel(keep_going);
+    const auto around = faces_around(T);
     // Landmarks are held only once all of them are close: one held early can stand in the way of
     // another (its goal beyond the held one's edge), which no later step could undo.
     if (std::all_of(landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.fixed || close_to_goal(T, l, around[l.vertex]); }))
@@ -153,18 +224,7 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
         if (!l.fixed) try_snap(T, l, around[l.vertex]);
     if (std::all_of(landmarks.begin(), landmarks.end(), [](const Landmark& l) { return l.fixed; })) break;
     const double gap = largest_gap(T, landmarks);
-    {
-      // The whole way at once, where the cage's motion folds no face of T. (Used for the increments
-      // too it did worse: a cage at an intermediate goal can lead where the final one no longer holds.)
-      CommonMesh candidate = T;
-      candidate.b = cage_motion(T, landmarks);
-      if (!candidate.b.empty() && all_positive(candidate, candidate.b)) {
-        T.b = std::move(candidate.b);
-        for (Landmark& l : landmarks) l.fixed = true;
-        ++report.iterations;
-        break;
-      }
-    }
+    if (carry_by_cage(T, landmarks, conformed, report)) break;
     // This increment's goals: every free landmark the same fraction of its remaining way.
     const double fraction = std::min(1.0, increment / gap);
     std::vector<Vec3> goals;
@@ -217,7 +277,6 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
     if (remeshing++ >= kMaxRemeshing) break;
     for (const Landmark& l : landmarks)
       if (!l.fixed) report.edge_splits += split_around(T, l.vertex);
-    around = faces_around(T);
     increment = kLargestIncrement;
   }
   std::string late;
