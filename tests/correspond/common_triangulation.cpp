@@ -45,6 +45,10 @@ void expect_certified(const MorphResult& r) {
   const auto& c = r.report["correspondence"];
   EXPECT_TRUE(c["fold_free"]["source_domain"].get<bool>());
   EXPECT_TRUE(c["fold_free"]["target_domain"].get<bool>());
+  for (const char* phase : {"landmarks", "distortion"}) {  // and after each phase before the last
+    EXPECT_TRUE(c[phase]["fold_free"]["source_domain"].get<bool>()) << phase;
+    EXPECT_TRUE(c[phase]["fold_free"]["target_domain"].get<bool>()) << phase;
+  }
   EXPECT_EQ(c["landmarks"]["landmark_error"].get<double>(), 0.0);
 }
 

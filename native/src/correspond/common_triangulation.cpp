@@ -103,7 +103,9 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
   const auto phase = [](const CorrespondPhaseReport& p) {
     return nlohmann::json{{"iterations", p.iterations},        {"edge_splits", p.edge_splits},
                           {"weight_raises", p.weight_raises},  {"landmark_error", p.landmark_error},
-                          {"distortion", p.energy},            {"seconds", p.seconds}};
+                          {"distortion", p.energy},            {"carried_by_cage", p.carried_by_cage},
+                          {"fold_free", {{"source_domain", p.fold_free_source}, {"target_domain", p.fold_free_target}}},
+                          {"seconds", p.seconds}};
   };
   const ApproximationReport& a = r.approximation;
   return {{"landmarks", phase(r.landmarks)},
@@ -143,8 +145,15 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
   const correspond::InputMap source(Vs, Ps, Fs, sphere), target(Vt, Pt, Ft, sphere);
   std::vector<Landmark> landmarks;
   CommonMesh T = initial_triangulation(source, target, sphere, pairs, landmarks);
+  const auto certify = [&T](CorrespondPhaseReport& phase) {
+    const MatrixX3i F = rows_of(T.faces);
+    phase.fold_free_source = certified(T, T.a, F);
+    phase.fold_free_target = certified(T, T.b, F);
+  };
   report.landmarks = correspond::pull_landmarks(T, landmarks, names, options.keep_going);
+  certify(report.landmarks);
   report.distortion = correspond::relax_distortion(T, landmarks, options.keep_going);
+  certify(report.distortion);
 
   correspond::Lifting on_source, on_target;
   const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;

@@ -167,6 +167,7 @@ bool carry_by_cage(CommonMesh& T, std::vector<Landmark>& landmarks, bool& confor
   T.b = std::move(candidate.b);
   for (Landmark& l : landmarks) l.fixed = true;
   ++report.iterations;
+  report.carried_by_cage = true;
   return true;
 }
 

@@ -19,6 +19,8 @@ struct CorrespondPhaseReport {
   int weight_raises = 0;      // times the pull was made stronger
   double landmark_error = 0;  // largest distance of a landmark from its partner in the target's domain
   double energy = 0;          // symmetric Dirichlet of the map between the two embeddings per unit area (4: rigid)
+  bool carried_by_cage = false;  // landmarks: all carried at once by the landmark cage's map
+  bool fold_free_source = false, fold_free_target = false;  // T after this phase, certified by exact tests
   double seconds = 0;
 };
 
@@ -64,13 +66,16 @@ struct CommonTriangulationOptions {
 };
 
 // One triangulation T with an embedding in each input's domain, bijective between the two maps and
-// landmark-exact. T starts as a coarse, well-shaped triangulation of the domain (an icosphere, or
-// rings of a disk) with the source's landmarks as vertices, its target embedding that domain turned
-// toward the target's landmarks. The landmarks are pulled onto their partners under a symmetric
-// Dirichlet barrier, with edge splits where the pull stalls (phase 1); the distortion is lowered with
-// the landmarks held (phase 2); then T is refined by edge splits until, lifted onto each input through
-// that input's map, it is within the tolerance of both everywhere (phase 3). Splits at the edges'
-// midpoints keep every face positive, and both embeddings are certified at the end.
+// landmark-exact. T starts as the source's own map where the best rotation of the source's domain
+// already puts every landmark on its partner (identical inputs, a single pair: exact at t = 0), else as
+// a coarse, well-shaped triangulation of the domain (an icosphere, or rings of a disk) with the
+// source's landmarks as vertices; its target embedding is that domain turned toward the target's
+// landmarks. The landmarks are carried onto their partners (phase 1): on the sphere at once by the
+// landmark cage's map where the landmarks' triangulation holds on both sides, else pulled under a
+// symmetric Dirichlet barrier, with edge splits where the pull stalls; the distortion is lowered with
+// the landmarks held (phase 2); then T is refined until, lifted onto each input through that input's
+// map, it is within the tolerance of both everywhere (phase 3). Every step keeps every face positive,
+// and both embeddings are certified after each phase.
 struct CommonTriangulation {
   MatrixX3i F;              // counter-clockwise seen from outside, like the inputs
   MatrixX3d source;         // on the source surface (t = 0)
