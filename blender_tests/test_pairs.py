@@ -1,11 +1,13 @@
 """Pair editing in Debian's Blender, headless, on the real cow and triceratops: add from the Edit Mode selection,
-remove and reorder, mirror across X, JSON export and import, errors that change nothing, pairs that survive a save
-and reload, the pick tool's ray casting and click logic, and no draw handler in background mode."""
+remove and reorder, mirror (across X, and Auto on a cow symmetric across Y), JSON export and import, errors that
+change nothing, pairs that survive a save and reload, the pick tool's ray casting and click logic, and no draw
+handler in background mode."""
 
 import json
 import os
 import sys
 import tempfile
+import types
 
 import bmesh
 import bpy
@@ -16,7 +18,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import support  # noqa: E402  (needs the path above)
 
 import meshmorph  # noqa: E402
-from meshmorph import markers, pairs_json, pick  # noqa: E402
+from meshmorph import batch, markers, pairs_json, pick  # noqa: E402
 
 EXAMPLE = support.ADDON_DIR.parent / "examples" / "cow_triceratops.json"
 meshmorph.register()
@@ -184,6 +186,65 @@ def test_mirror_across_x_on_the_real_meshes():
     assert pairs_of(cow) == pairs  # mirroring again adds nothing
     for obj, old in zip((cow, triceratops), before):
         assert np.array_equal(positions(obj), old)
+
+
+def mirror_report(axis):
+    """The mirror operator's INFO report, which a script cannot read back from a real call: execute on a stand-in
+    for the operator instance, with the same context."""
+    reports = []
+    operator = types.SimpleNamespace(axis=axis, report=lambda level, text: reports.append((level, text)),
+                                     skip_summary=meshmorph.pairs_ops.MESHMORPH_OT_pairs_mirror.skip_summary)
+    finished = meshmorph.pairs_ops.MESHMORPH_OT_pairs_mirror.execute(operator, bpy.context)
+    return finished, reports
+
+
+def test_mirror_auto_on_the_cow_as_imported():
+    # The cow as batch.py (and Blender's OBJ importer) turns the Y-up file: symmetric across Y, not X; the target
+    # from import_off is symmetric across X, and stands turned and scaled elsewhere.
+    cow = batch.mesh_object_from_file(bpy.context, str(support.DATA_DIR / "cow.off"), "y")
+    triceratops = import_off("triceratops")
+    triceratops.rotation_euler = Euler((0.3, -0.2, 1.1))
+    triceratops.scale = (0.1, 0.1, 0.1)
+    bpy.context.scene.meshmorph.source = cow
+    cow.meshmorph.target = triceratops
+    before = positions(cow), positions(triceratops)
+    example = {p["name"]: p for p in pairs_json.read_pairs(EXAMPLE)}
+    for name in ("horn", "front right foot", "hind right foot"):
+        meshmorph.pairs_ops.add_pair(cow, example[name]["source"], example[name]["target"], name)
+    expect_error(bpy.ops.meshmorph.pairs_mirror, "'cow' is not symmetric across X", "it is across Y", axis="X")
+    assert len(cow.meshmorph.pairs) == 3  # the refusal added nothing
+
+    finished, reports = mirror_report("AUTO")
+    assert finished == {"FINISHED"}, reports
+    assert reports == [({"INFO"}, "'cow': 3 mirrored pairs added, 0 skipped; 'cow' across Y, 'triceratops' "
+                                  "across X")], reports
+    pairs = pairs_of(cow)
+    assert [name for *_v, name in pairs[3:]] == ["horn (mirror)", "front left foot", "hind left foot"], pairs
+    cow_points, triceratops_points = before
+    for (source_vertex, target_vertex, _name), (source_twin, target_twin, _twin) in zip(pairs[:3], pairs[3:]):
+        assert abs(cow_points[source_vertex][1]) > 0.05  # off the plane: a real twin
+        assert np.allclose(cow_points[source_twin], cow_points[source_vertex] * (1, -1, 1), atol=0.02)
+        assert np.allclose(triceratops_points[target_twin], triceratops_points[target_vertex] * (-1, 1, 1),
+                           atol=0.02 * np.ptp(triceratops_points, axis=0).max())
+    assert bpy.ops.meshmorph.pairs_mirror(axis="AUTO") == {"FINISHED"}  # again: nothing more
+    assert pairs_of(cow) == pairs
+    for obj, old in zip((cow, triceratops), before):
+        assert np.array_equal(positions(obj), old)
+
+
+def test_mirror_refuses_meshes_that_are_not_symmetric():
+    cow, triceratops = cow_and_triceratops()
+    meshmorph.pairs_ops.add_pair(cow, 1, 2, "a")
+    # Squash each mesh's far side: no axis-aligned plane mirrors it any more (on copies of the meshes).
+    for obj in (cow, triceratops):
+        obj.data = obj.data.copy()
+        points = positions(obj)
+        points[points[:, 0] > 0] *= (1.4, 1.3, 0.7)
+        points[points[:, 2] > np.median(points[:, 2])] += (0.0, 0.3 * np.ptp(points[:, 1]), 0.0)
+        obj.data.vertices.foreach_set("co", points.astype(np.float32).ravel())
+    expect_error(bpy.ops.meshmorph.pairs_mirror, "neither mesh is symmetric across X, Y or Z", "'cow': at best",
+                 "'triceratops': at best", "nothing to mirror")
+    assert pairs_of(cow) == [(1, 2, "a")]
 
 
 def test_json_export_import_round_trip():

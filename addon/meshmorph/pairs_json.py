@@ -1,4 +1,5 @@
-"""Feature pairs as plain data: the pairs JSON of the design, index checks, and mirroring across X.
+"""Feature pairs as plain data: the pairs JSON of the design, index checks, and mirroring across X, Y or Z, the
+axis chosen or found from the mesh's symmetry.
 
 No bpy here, so that pytest covers it with the system Python and the operators stay thin. A pair is
 a dict {"source": int, "target": int, "name": str}, the shape of the pairs file and of what
@@ -146,46 +147,132 @@ def mirror_name(name, fallback="pair"):
     return f"{name or fallback} (mirror)"
 
 
-MirrorResult = namedtuple("MirrorResult", "pairs added skipped")
+MirrorResult = namedtuple("MirrorResult", "pairs added skipped planes")
 MirrorResult.__doc__ = """pairs: the input pairs followed by the new mirrored ones; added: indices of the new pairs in
-pairs; skipped: (input pair index, reason) for each pair that got no mirror."""
+pairs; skipped: (input pair index, reason) for each pair that got no mirror; planes: {"source": SymmetryPlane,
+"target": SymmetryPlane}, the plane each mesh was mirrored across."""
+
+AXES = "XYZ"
+MIRROR_AXES = ("X", "Y", "Z", "AUTO")
+
+SymmetryPlane = namedtuple("SymmetryPlane", "axis offset score")
+SymmetryPlane.__doc__ = """The plane coordinate[axis] = offset (axis 0, 1, 2 for X, Y, Z) in the mesh's own coordinates;
+score: the fraction of the vertices (a sample of them on large meshes) whose reflection across it has a vertex
+within the tolerance."""
+
+
+def describe_plane(plane):
+    """"Y" for the plane through the origin, else "X = 1.44" (a plane through the bounding-box centre)."""
+    axis = AXES[plane.axis]
+    return axis if plane.offset == 0.0 else f"{axis} = {plane.offset:.3g}"
 
 
 def _extent(vertices):
     return float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0))) if len(vertices) else 0.0
 
 
-def _nearest(vertices, point):
+def _nearest_distances(vertices, points, chunk=256):
+    """Distance from each point to its nearest vertex; brute force by blocks, as a matrix product, since the add-on
+    has no spatial index and the points are few (a sample or the pairs)."""
+    squared = np.einsum("ij,ij->i", vertices, vertices)
+    out = np.empty(len(points))
+    for begin in range(0, len(points), chunk):
+        block = points[begin:begin + chunk]
+        d2 = squared[None, :] - 2.0 * block @ vertices.T + np.einsum("ij,ij->i", block, block)[:, None]
+        out[begin:begin + chunk] = np.sqrt(np.maximum(d2.min(axis=1), 0.0))
+    return out
+
+
+def _reflect(points, plane):
+    reflected = np.array(points, dtype=np.float64, copy=True)
+    reflected[..., plane.axis] = 2.0 * plane.offset - reflected[..., plane.axis]
+    return reflected
+
+
+def symmetry_score(vertices, axis, offset, tolerance, samples=512):
+    """The fraction of vertices (evenly spaced in index order, at most samples of them) whose reflection across
+    coordinate[axis] = offset lies within tolerance of a vertex."""
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
+    if not len(vertices):
+        return 0.0
+    picked = vertices[np.unique(np.linspace(0, len(vertices) - 1, min(samples, len(vertices))).astype(int))]
+    distances = _nearest_distances(vertices, _reflect(picked, SymmetryPlane(axis, offset, 0.0)))
+    return float(np.mean(distances <= tolerance))
+
+
+def symmetry_plane(vertices, axis=None, relative_tolerance=0.02):
+    """The axis-aligned plane across which the mesh is most symmetric: for each axis (only the given one, 0-2, if
+    axis is not None) the plane through the origin of the mesh's coordinates and the one through its bounding-box
+    centre, scored by symmetry_score with relative_tolerance times the bounding-box diagonal. On a tie the
+    origin's plane wins, then the lower axis."""
+    vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
+    tolerance = relative_tolerance * _extent(vertices)
+    centre = 0.5 * (vertices.min(axis=0) + vertices.max(axis=0)) if len(vertices) else np.zeros(3)
+    best = None
+    for a in range(3) if axis is None else (axis,):
+        for offset in dict.fromkeys((0.0, float(centre[a]))):
+            score = symmetry_score(vertices, a, offset, tolerance)
+            if best is None or score > best.score + 1e-9:
+                best = SymmetryPlane(a, offset, score)
+    return best
+
+
+def _mirror_vertex(vertices, index, plane, tolerance):
+    """(mirror vertex index or None, why not). The mirror of vertex index is the nearest vertex to its reflection
+    across the plane, if that lies within tolerance (a mesh that is not symmetric there has no mirror)."""
+    point = _reflect(vertices[index], plane)
     distances = np.einsum("ij,ij->i", vertices - point, vertices - point)
-    index = int(np.argmin(distances))
-    return index, float(np.sqrt(distances[index]))
-
-
-def _mirror_vertex(vertices, index, tolerance):
-    """(mirror vertex index or None, why not). The mirror of vertex index across x = 0 is the nearest vertex to
-    its mirrored position, if that lies within tolerance (a mesh that is not symmetric has no mirror)."""
-    point = vertices[index] * np.array([-1.0, 1.0, 1.0])
-    mirror, distance = _nearest(vertices, point)
+    mirror = int(np.argmin(distances))
+    distance = float(np.sqrt(distances[mirror]))
     if distance > tolerance:
         return None, f"no vertex within {tolerance:.3g} of the mirrored position of vertex {index} (nearest " \
-                     f"{distance:.3g} away): is the mesh symmetric across X?"
+                     f"{distance:.3g} away): is the mesh symmetric across {AXES[plane.axis]}?"
     return mirror, ""
 
 
-def mirror_pairs(pairs, source_vertices, target_vertices, relative_tolerance=0.02, relative_plane=0.01):
-    """Adds, for each pair, the pair mirrored across the plane x = 0 of each mesh's coordinates.
+def _choose_planes(sides, names, axis, relative_tolerance, min_score):
+    """Each mesh's plane for the axis choice; PairsError naming the meshes that are not symmetric enough."""
+    if axis not in MIRROR_AXES:
+        raise PairsError(f"mirror axis {axis!r}: expected one of {', '.join(MIRROR_AXES)}")
+    fixed = None if axis == "AUTO" else AXES.index(axis)
+    planes = {side: symmetry_plane(vertices, fixed, relative_tolerance) for side, vertices in sides.items()}
+    poor = [side for side, plane in planes.items() if plane.score < min_score]
+    if not poor:
+        return planes
+    if fixed is None:
+        details = "; ".join(f"{names[side]!r}: at best {planes[side].score:.0%} of its vertices have a mirror image "
+                            f"(across {describe_plane(planes[side])})" for side in poor)
+        subject = "neither mesh is" if len(poor) == 2 else f"{names[poor[0]]!r} is not"
+        raise PairsError(f"{subject} symmetric across X, Y or Z ({details}, {min_score:.0%} needed): "
+                         "nothing to mirror")
+    side = poor[0]
+    best = symmetry_plane(sides[side], None, relative_tolerance)
+    hint = f"; it is across {AXES[best.axis]} ({best.score:.0%}): choose {AXES[best.axis]} or Auto" \
+        if best.score >= min_score else "; it is not symmetric across any axis"
+    raise PairsError(f"{names[side]!r} is not symmetric across {axis}: {planes[side].score:.0%} of its vertices "
+                     f"have a mirror image, {min_score:.0%} needed{hint}")
 
-    source_vertices, target_vertices: (N, 3) vertex positions in each object's own space (the model's symmetry
-    plane is x = 0 there, as Blender's X mirror assumes). A mirrored position snaps to the nearest vertex if one lies
-    within relative_tolerance times the mesh's bounding-box diagonal. Skipped, with the reason: pairs on the
-    symmetry plane (on either side |x| within relative_plane times the diagonal: a snout picked a vertex off the
-    middle must not gain a twin a vertex away, two landmarks that close fold the warp), pairs whose mirror already
-    exists or would reuse a paired vertex, and pairs without a symmetric vertex. Returns a MirrorResult; the input
-    list is not changed.
+
+def mirror_pairs(pairs, source_vertices, target_vertices, axis="AUTO", relative_tolerance=0.02, relative_plane=0.01,
+                 source_name="source", target_name="target", min_score=0.8):
+    """Adds, for each pair, the pair mirrored across each mesh's symmetry plane.
+
+    source_vertices, target_vertices: (N, 3) vertex positions in each object's own space. axis "X", "Y" or "Z":
+    both meshes are mirrored across that axis (the plane through the origin or the bounding-box centre, whichever
+    is more symmetric); "AUTO": each mesh across its own most symmetric plane (symmetry_plane), so a source
+    symmetric across Y and a target symmetric across X both mirror. A mesh whose plane scores below min_score is
+    a PairsError that names it. A mirrored position snaps to the nearest vertex if one lies within
+    relative_tolerance times the mesh's bounding-box diagonal. Skipped, with the reason: pairs on the symmetry
+    plane (on either side within relative_plane times the diagonal of it: a snout picked a vertex off the middle
+    must not gain a twin a vertex away, two landmarks that close fold the warp), pairs whose mirror already exists
+    or would reuse a paired vertex, and pairs without a symmetric vertex. Returns a MirrorResult; the input list is
+    not changed.
     """
     sides = {"source": np.asarray(source_vertices, dtype=np.float64).reshape(-1, 3),
              "target": np.asarray(target_vertices, dtype=np.float64).reshape(-1, 3)}
-    check_indices(pairs, len(sides["source"]), len(sides["target"]))
+    names = {"source": source_name, "target": target_name}
+    check_indices(pairs, len(sides["source"]), len(sides["target"]), source_name, target_name)
+    planes = _choose_planes(sides, names, axis, relative_tolerance, min_score)
     extent = {side: _extent(vertices) for side, vertices in sides.items()}
     result = [dict(pair) for pair in pairs]
     used = {side: {pair[side] for pair in pairs} for side in sides}
@@ -193,9 +280,10 @@ def mirror_pairs(pairs, source_vertices, target_vertices, relative_tolerance=0.0
     for k, pair in enumerate(pairs):
         mirror, reason = {}, ""
         for side, vertices in sides.items():
-            mirror[side], why = _mirror_vertex(vertices, pair[side], relative_tolerance * extent[side])
+            mirror[side], why = _mirror_vertex(vertices, pair[side], planes[side], relative_tolerance * extent[side])
             reason = reason or (f"{side}: {why}" if why else "")
-        on_plane = any(abs(vertices[pair[side], 0]) <= relative_plane * extent[side] or mirror[side] == pair[side]
+        on_plane = any(abs(vertices[pair[side], planes[side].axis] - planes[side].offset)
+                       <= relative_plane * extent[side] or mirror[side] == pair[side]
                        for side, vertices in sides.items())
         if on_plane:
             skipped.append((k, "on the symmetry plane"))
@@ -209,4 +297,4 @@ def mirror_pairs(pairs, source_vertices, target_vertices, relative_tolerance=0.0
             added.append(len(result) - 1)
             used["source"].add(mirror["source"])
             used["target"].add(mirror["target"])
-    return MirrorResult(result, added, skipped)
+    return MirrorResult(result, added, skipped, planes)

@@ -1,5 +1,5 @@
 """Operators that edit the feature pairs stored on the source object: add from the Edit Mode selection, remove,
-reorder, clear, mirror across X, import and export the pairs JSON.
+reorder, clear, mirror (across X, Y or Z, or each object's most symmetric axis), import and export the pairs JSON.
 
 Every failure ends as an ERROR report naming the object and the problem, never as an exception out of an
 operator. The meshes themselves are never changed: only Object.meshmorph.pairs and active_pair are.
@@ -232,11 +232,19 @@ class MESHMORPH_OT_pairs_clear(bpy.types.Operator):
 
 
 class MESHMORPH_OT_pairs_mirror(bpy.types.Operator):
-    """Add the mirror image across X (each object's own X axis) of every pair, for symmetric models"""
+    """Add the mirror image of every pair across each object's symmetry plane (in its own coordinates), for
+    symmetric models"""
 
     bl_idname = "meshmorph.pairs_mirror"
-    bl_label = "Mirror Pairs across X"
+    bl_label = "Mirror Pairs"
     bl_options = {"REGISTER", "UNDO"}
+
+    axis: EnumProperty(
+        name="Axis", default="AUTO",
+        items=(("AUTO", "Auto", "Each object across the axis it is most symmetric across (they may differ)"),
+               ("X", "X", "Both objects across their own X axis"),
+               ("Y", "Y", "Both objects across their own Y axis"),
+               ("Z", "Z", "Both objects across their own Z axis")))
 
     @reports_errors
     def execute(self, context):
@@ -245,16 +253,19 @@ class MESHMORPH_OT_pairs_mirror(bpy.types.Operator):
         if not pairs:
             raise Refusal(f"'{source.name}' has no feature pairs to mirror")
         source_positions, target_positions = vertex_positions(source), vertex_positions(target)
-        pairs_json.check_indices(pairs, len(source_positions), len(target_positions), source.name, target.name)
-        result = pairs_json.mirror_pairs(pairs, source_positions, target_positions)
+        result = pairs_json.mirror_pairs(pairs, source_positions, target_positions, axis=self.axis,
+                                         source_name=source.name, target_name=target.name)
         for k in result.added:
             add_pair(source, result.pairs[k]["source"], result.pairs[k]["target"], result.pairs[k]["name"])
         tag_redraw(context)
         for k, reason in result.skipped:
             print(f"meshmorph: mirror: pair {k + 1} ({pairs[k]['name']}): {reason}")
         added = len(result.added)
+        # Which plane each object was mirrored across, since Auto may choose a different one per object.
+        planes = ", ".join(f"'{obj.name}' across {pairs_json.describe_plane(result.planes[side])}"
+                           for side, obj in (("source", source), ("target", target)))
         self.report({"INFO"}, f"'{source.name}': {added} mirrored pair{'s' if added != 1 else ''} added, "
-                              f"{len(result.skipped)} skipped" + self.skip_summary(result.skipped))
+                              f"{len(result.skipped)} skipped" + self.skip_summary(result.skipped) + f"; {planes}")
         return {"FINISHED"}
 
     @staticmethod

@@ -72,7 +72,10 @@ class MESHMORPH_PT_main(bpy.types.Panel):
         tools.enabled = data.target is not None
         tools.operator("meshmorph.pick_pairs", icon="RESTRICT_SELECT_OFF")
         tools.operator("meshmorph.pair_add_selected", text="Add from Selection", icon="VERTEXSEL")
-        tools.operator("meshmorph.pairs_mirror", text="Mirror across X", icon="MOD_MIRROR")
+        mirror = tools.row(align=True)
+        mirror.operator("meshmorph.pairs_mirror", text="Mirror", icon="MOD_MIRROR").axis = "AUTO"
+        for axis in "XYZ":
+            mirror.operator("meshmorph.pairs_mirror", text=axis).axis = axis
         files = layout.row(align=True)
         files.operator("meshmorph.pairs_import", text="Import", icon="IMPORT")
         files.operator("meshmorph.pairs_export", text="Export", icon="EXPORT")

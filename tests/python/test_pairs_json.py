@@ -165,10 +165,42 @@ def test_mirroring_twice_adds_nothing_more():
     assert len(once.pairs) == 2 and twice.pairs == once.pairs and twice.added == []
 
 
-def test_mirror_refuses_a_mesh_that_is_not_symmetric():
+def test_mirror_across_the_bounding_box_centre_of_a_mesh_off_the_origin():
     source, target = grid_points() + (5.0, 0, 0), grid_points()  # the source lies all on one side of x = 0
     pairs = [{"source": index_of(source, (6, 1, 1)), "target": index_of(target, (1, 1, 1)), "name": "x"}]
-    result = pairs_json.mirror_pairs(pairs, source, target)
+    result = pairs_json.mirror_pairs(pairs, source, target, axis="X")
+    assert result.planes["source"] == (0, 5.0, 1.0) and result.planes["target"] == (0, 0.0, 1.0)
+    assert source[result.pairs[1]["source"]].tolist() == [4, 1, 1]
+
+
+def lopsided_points():
+    """A point set symmetric across no axis-aligned plane: random points, not reflections of each other."""
+    return np.random.default_rng(3).uniform(-1.0, 1.0, (60, 3)) * (1.0, 2.0, 3.0)
+
+
+def test_mirror_refuses_a_mesh_that_is_not_symmetric():
+    source, target = lopsided_points(), grid_points()
+    pairs = [{"source": 4, "target": index_of(target, (1, 1, 1)), "name": "x"}]
+    with pytest.raises(PairsError, match=r"^'Blob' is not symmetric across X, Y or Z \('Blob': at best \d+% of its "
+                                         r"vertices have a mirror image"):
+        pairs_json.mirror_pairs(pairs, source, target, source_name="Blob", target_name="Grid")
+    with pytest.raises(PairsError, match=r"^neither mesh is symmetric across X, Y or Z \('A': .*; 'B': .*nothing to"):
+        pairs_json.mirror_pairs(pairs, source, lopsided_points() * 2, source_name="A", target_name="B")
+    blob = lopsided_points()
+    symmetric_in_x = np.vstack([blob, blob * (-1, 1, 1)])  # symmetric across X, and only X
+    with pytest.raises(PairsError, match=r"^'Half' is not symmetric across Z: \d+% of its vertices have a mirror "
+                                         r"image, 80% needed; it is across X \(100%\): choose X or Auto$"):
+        pairs_json.mirror_pairs(pairs, grid_points(), symmetric_in_x, axis="Z", source_name="Grid",
+                                target_name="Half")
+    with pytest.raises(PairsError, match="mirror axis 'W'"):
+        pairs_json.mirror_pairs(pairs, grid_points(), grid_points(), axis="W")
+
+
+def test_a_pair_without_a_symmetric_vertex_is_skipped_with_the_reason():
+    source, target = grid_points(), grid_points()
+    source = np.vstack([source, [(2.5, 1.0, 0.5)]])  # a lone vertex: the mesh is still symmetric overall
+    pairs = [{"source": len(source) - 1, "target": index_of(target, (1, 1, 1)), "name": "wart"}]
+    result = pairs_json.mirror_pairs(pairs, source, target, axis="X")
     assert result.added == [] and "source: no vertex within" in result.skipped[0][1]
     assert "symmetric across X" in result.skipped[0][1]
 
@@ -211,3 +243,48 @@ def test_mirror_on_the_real_cow_and_triceratops(data_dir):
     mirrored = only.pairs[1]
     gap = np.linalg.norm(cow[mirrored["source"]] - cow[left["source"]]) / np.ptp(cow, axis=0).max()
     assert gap < 0.1, gap
+
+
+def batch_axes(vertices):
+    """The same files as batch.py and Blender's OBJ importer turn them, Y up to Z up, (x, y, z) -> (x, -z, y): the
+    symmetry plane z = 0 of the file becomes y = 0, the cow as the add-on's users see it."""
+    return vertices[:, [0, 2, 1]] * (1.0, -1.0, 1.0)
+
+
+@pytest.mark.parametrize("turn, axis", [(blender_axes, 0), (batch_axes, 1), (lambda v: v, 2)])
+def test_symmetry_plane_of_the_real_meshes(data_dir, turn, axis):
+    from meshmorph import api
+
+    for name in ("cow", "triceratops"):
+        vertices = turn(api.read_mesh(data_dir / f"{name}.off").vertices)
+        plane = pairs_json.symmetry_plane(vertices)
+        assert plane.axis == axis and plane.score > 0.95, (name, plane)
+        others = [pairs_json.symmetry_plane(vertices, a).score for a in range(3) if a != axis]
+        assert max(others) < 0.5, (name, others)  # the margin the 80% threshold relies on
+
+
+def test_mirror_on_the_cow_as_imported_and_a_target_symmetric_across_another_axis(data_dir):
+    from meshmorph import api
+
+    cow = batch_axes(api.read_mesh(data_dir / "cow.off").vertices)  # symmetric across Y
+    triceratops = blender_axes(api.read_mesh(data_dir / "triceratops.off").vertices)  # across X
+    example = {p["name"]: p for p in pairs_json.read_pairs(data_dir.parents[1] / "examples" / "cow_triceratops.json")}
+    pairs = [example[name] for name in ("horn", "front right foot", "hind right foot")]
+    with pytest.raises(PairsError, match=r"'cow' is not symmetric across X: .* it is across Y \(100%\)"):
+        pairs_json.mirror_pairs(pairs, cow, triceratops, axis="X", source_name="cow", target_name="triceratops")
+    result = pairs_json.mirror_pairs(pairs, cow, triceratops, axis="AUTO")
+    assert (result.planes["source"].axis, result.planes["target"].axis) == (1, 0), result.planes
+    assert result.added == [3, 4, 5] and result.skipped == [], result.skipped
+    assert [result.pairs[k]["name"] for k in result.added] == ["horn (mirror)", "front left foot", "hind left foot"]
+    for k, pair in enumerate(pairs):
+        twin = result.pairs[result.added[k]]
+        for points, vertex, mirror, flip in ((cow, pair["source"], twin["source"], (1, -1, 1)),
+                                             (triceratops, pair["target"], twin["target"], (-1, 1, 1))):
+            scale = np.linalg.norm(np.ptp(points, axis=0))
+            assert points[vertex] @ (np.array(flip) - 1) != 0  # off the plane: a real twin, not the vertex itself
+            assert np.linalg.norm(points[mirror] - points[vertex] * flip) < 0.02 * scale, (pair, twin)
+    # The feet were left/right couples in the example: the mirrors found are the very vertices paired there.
+    for name, twin_name in (("front right foot", "front left foot"), ("hind right foot", "hind left foot")):
+        twin = next(result.pairs[k] for k in result.added if result.pairs[k]["name"] == twin_name)
+        gap = np.linalg.norm(cow[twin["source"]] - cow[example[twin_name]["source"]]) / np.ptp(cow, axis=0).max()
+        assert gap < 0.1, (name, gap)
