@@ -1,5 +1,6 @@
 """batch.py in a second Blender process: from mesh files and from objects of a .blend it saves a .blend
-with the baked morph and the pairs on the source; a bad argument is exit status 1 and one line."""
+with the baked morph and the pairs on the source, the inputs hidden in renders; --normalize-scale on a target 17
+times larger; a bad argument is exit status 1 and one line."""
 
 import json
 import os
@@ -101,6 +102,65 @@ def test_batch_from_objects_of_a_blend():
         assert np.array_equal(coordinates(cow.data), cow_before) and cow.data.shape_keys is None
         assert tuple(cow.location) == (3.0, 0.0, 0.0)
         assert len(bpy.data.objects) == 3, [o.name for o in bpy.data.objects]
+
+
+def world_diagonal(obj):
+    """The bounding-box diagonal of what obj shows at the current frame (shape keys evaluated), in world space."""
+    evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+    points = coordinates(evaluated.data) @ np.array(obj.matrix_world)[:3, :3].T
+    return float(np.linalg.norm(np.ptp(points, axis=0)))
+
+
+def test_normalize_scale_on_a_target_17_times_larger():
+    with tempfile.TemporaryDirectory() as folder:
+        first, second = (os.path.join(folder, f"{name}.blend") for name in ("in", "out"))
+        for path, name in ((COW, "cow"), (TRICERATOPS, "triceratops")):
+            mesh = api.read_mesh(path)
+            data = bpy.data.meshes.new(name)
+            data.from_pydata(mesh.vertices.tolist(), [], mesh.faces.tolist())
+            bpy.context.scene.collection.objects.link(bpy.data.objects.new(name, data))
+        cow, triceratops = bpy.data.objects["cow"], bpy.data.objects["triceratops"]
+        bpy.context.view_layer.update()
+        factor = 17.0 * world_diagonal(cow) / world_diagonal(triceratops)
+        triceratops.scale = (factor, factor, factor)
+        triceratops.location = (40.0, 0.0, 0.0)
+        bpy.context.view_layer.update()
+        cow_size = world_diagonal(cow)
+        assert abs(world_diagonal(triceratops) / cow_size - 17.0) < 1e-4
+        bpy.ops.wm.save_as_mainfile(filepath=first)
+        before = {obj.name: (coordinates(obj.data), np.array(obj.matrix_world)) for obj in (cow, triceratops)}
+
+        done = batch("--source", "cow", "--target", "triceratops", "--pairs", PAIRS_FILE, "--out", second,
+                     "--normalize-scale", blend=first)
+        assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+        assert f"triceratops scaled by {1 / 17:.4g} about its bounding-box centre" in done.stdout, done.stdout[-3000:]
+        assert "cow and triceratops hidden in renders" in done.stdout
+        bpy.ops.wm.open_mainfile(filepath=second)
+        obj = check_result("cow", "triceratops", (1, 60))
+        for name, (vertices, matrix) in before.items():
+            item = bpy.data.objects[name]
+            assert item.hide_render and not item.hide_viewport, name
+            assert np.array_equal(coordinates(item.data), vertices) and item.data.shape_keys is None, name
+            assert np.allclose(np.array(item.matrix_world), matrix), name
+        sizes = []
+        for frame, subframe in ((1, 0.0), (30, 0.5), (60, 0.0)):
+            bpy.context.scene.frame_set(frame, subframe=subframe)
+            sizes.append(world_diagonal(obj) / cow_size)
+        print("normalize-scale: result size / cow size at t = 0, .5, 1:", " ".join(f"{x:.3f}" for x in sizes))
+        print(next(line for line in done.stdout.splitlines() if "--normalize-scale" in line))
+        # Without the flag the end would be 17 times the cow and the middle about 9 times.
+        assert abs(sizes[0] - 1.0) < 1e-3 and abs(sizes[2] - 1.0) < 0.05, sizes
+        assert 0.8 < sizes[1] < 1.25, sizes
+        # The target was shrunk about its own centre: the morph ends where the triceratops stands.
+        evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+        vertices, matrix = before["triceratops"]
+        standing = vertices @ matrix[:3, :3].T + matrix[:3, 3]
+        centre = lambda points: 0.5 * (points.min(axis=0) + points.max(axis=0))
+        gap = np.linalg.norm(centre(coordinates(evaluated.data)) - centre(standing))
+        assert gap < 0.05 * cow_size, (gap, cow_size)
+        # The input .blend is not written: the hide_render is the output's alone.
+        bpy.ops.wm.open_mainfile(filepath=first)
+        assert not any(item.hide_render for item in bpy.data.objects)
 
 
 def test_bad_arguments_are_one_line_and_exit_status_1():

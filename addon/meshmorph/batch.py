@@ -3,7 +3,7 @@
     blender -b --factory-startup --python-exit-code 1 --python addon/meshmorph/batch.py -- \\
         --source S --target T --pairs P.json --out OUT.blend \\
         [--frame-start A --frame-end B] [--space world|object] [--up y|z] [--blend IN.blend] \\
-        [--interpolation arap|linear] [--in-betweens K] [--repair none|safe|fill-holes]
+        [--interpolation arap|linear] [--in-betweens K] [--repair none|safe|fill-holes] [--normalize-scale]
 
 S and T are mesh files (.off .obj .ply .stl, read with meshmorph.api.read_mesh) or names of mesh
 objects in the opened .blend (`blender -b IN.blend --python ...` or --blend IN.blend). A file becomes
@@ -13,9 +13,16 @@ unless --up z. Vertex order is kept, so the pairs' indices stay valid. Without a
 starts from an empty file and sets the scene's frame range to the morph's. The in-betweens (default 8,
 ARAP, as in the add-on) are shape keys chained on the morph control; 0 gives a linear morph.
 
+--normalize-scale scales the target to the source's size (bounding-box diagonal, in the bake's space) about
+its bounding-box centre before morphing, so that a target many times larger does not dominate the blend; it
+scales the bake's copies of the vertices, never the objects, and says by how much. The result's t = 0 is
+the source as it stands.
+
 The pairs, the target and the settings are stored on the source object and the scene, exactly as the
 Morph tab stores them, and the bake is the add-on's (meshmorph.bake.bake). OUT.blend is saved at its
-absolute path. Any error ends Blender with exit status 1 and one line on stderr.
+absolute path, with the source and target hidden in renders (hide_render, in the saved file only:
+an input .blend is not written) so that rendering it shows the morph alone. Any error ends Blender
+with exit status 1 and one line on stderr.
 """
 
 import argparse
@@ -23,6 +30,7 @@ import pathlib
 import sys
 
 import bpy
+import numpy as np
 
 MESH_SUFFIXES = {".off", ".obj", ".ply", ".stl"}
 
@@ -50,6 +58,7 @@ def parse_arguments(argv):
     parser.add_argument("--blend")
     parser.add_argument("--interpolation", choices=("arap", "linear"), default="arap")
     parser.add_argument("--in-betweens", type=int, default=8)
+    parser.add_argument("--normalize-scale", action="store_true")
     args = parser.parse_args(argv)
     if not 0 <= args.in_betweens <= 64:
         raise BatchError(f"--in-betweens {args.in_betweens}: must be from 0 to 64")
@@ -103,6 +112,26 @@ def find_input(context, value, role, up):
     return obj
 
 
+def _diagonal(vertices):
+    return float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0))) if len(vertices) else 0.0
+
+
+def normalize_scale(job):
+    """Scales the job's target vertices (the bake's own copy) to the source's bounding-box diagonal, about the
+    target's bounding-box centre, so that it stays where it stands; returns the sentence for the report."""
+    source_size, target_size = _diagonal(job.source_vertices), _diagonal(job.target_vertices)
+    for name, size in ((job.source_name, source_size), (job.target_name, target_size)):
+        if not size > 0.0:
+            raise BatchError(f"--normalize-scale: {name}: the mesh has no extent (bounding-box diagonal {size:g})")
+    factor = source_size / target_size
+    V = job.target_vertices
+    centre = 0.5 * (V.min(axis=0) + V.max(axis=0))
+    job.target_vertices = centre + (V - centre) * factor
+    return (f"--normalize-scale: {job.target_name} scaled by {factor:.4g} about its bounding-box centre "
+            f"(diagonal {target_size:.4g} to {source_size:.4g}, the size of {job.source_name}) in "
+            f"{job.space.lower()} space, for the morph only; {job.source_name} as it is")
+
+
 def run(argv, context=None):
     """The whole job; returns the result object. Raises BatchError with a one-line reason."""
     from . import bake, pairs_json
@@ -142,11 +171,18 @@ def run(argv, context=None):
         context.scene.frame_start, context.scene.frame_end = settings.frame_start, settings.frame_end
 
     try:
-        obj, job, result = bake.bake(context, progress=bake._print_progress)
+        job = bake.prepare(context)
+        if args.normalize_scale:
+            print(f"meshmorph: {normalize_scale(job)}", flush=True)
+        obj = bake.finish(context, job, bake.run(job, progress=bake._print_progress))
     except bake.BakeError as error:
         raise BatchError(str(error)) from error
     for level, text in job.messages:
         print(f"meshmorph: {level.lower()}: {text}")
+    # The saved file renders the morph alone; in the GUI the inputs stay visible for editing.
+    for item in (source, target):
+        item.hide_render = True
+    print(f"meshmorph: {source.name} and {target.name} hidden in renders (hide_render) in the saved file")
 
     out.parent.mkdir(parents=True, exist_ok=True)
     bpy.ops.wm.save_as_mainfile(filepath=str(out))
