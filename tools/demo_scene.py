@@ -2,16 +2,18 @@
 add-on itself, as an animator would in the Morph tab.
 
 The meshes are imported as objects (Y-up files to Z-up, as batch.py does) and scaled to one size by
-object scale, since in world space the add-on morphs what the scene shows; the pairs go on the
-source object; meshmorph.bake makes the result (shape keys Basis, 8 in-betweens and Target driven by its keyframed
-"morph" property, frames 1-61) and meshmorph.stage_previews the stages. The .blend is saved with the
-inputs hidden, so that opening it and pressing play shows the morph.
+object scale, since in world space the add-on morphs what the scene shows. Each gets UVs (Smart UV
+Project) and an image-texture material whose image the script paints (a checker on the cow, scales
+on the triceratops) and packs into the .blend. The pairs go on the source object; meshmorph.bake
+makes the result (shape keys Basis, 8 ARAP in-betweens and Target driven by its keyframed "morph"
+property, frames 1-61; the inputs' UVs and a material that cross-fades their textures by that
+property) and meshmorph.stage_previews the stages. The .blend is saved with the inputs hidden and
+EEVEE as the render engine, so that opening it and pressing play or render shows the morph.
 
-The picture is a contact sheet of renders (Workbench): top row the source, both aligned sphere maps
-with the pairs marked, the target; bottom row the baked result itself at frames 1, 16, 31, 46, 61,
-labelled with the morph control's value Blender evaluates at that frame (t = 0, .25, .5, .75, 1:
-the demo asks for linear keys through Blender's keyframe preference); the in-between shape keys it
-drives give the as-rigid-as-possible path.
+The picture is a contact sheet of renders: top row the textured source (EEVEE), both aligned sphere
+maps with the pairs marked (Workbench, object colours), the textured target (EEVEE); bottom row the
+baked result itself (EEVEE) where the morph control Blender evaluates is t = 0, .25, .5, .75, 1
+(found by bisection over the frames, since the keys ease in and out), labelled with t and the frame.
 
 blender -b --factory-startup --python tools/demo_scene.py -- --meshes A.off B.off --pairs P.json --out DIR
 """
@@ -55,6 +57,69 @@ def scale_to_one_size(obj, size=2.0):
     obj.location = tuple(-factor * 0.5 * (low + high))
 
 
+def smart_unwrap(obj):
+    """UVs by Smart UV Project, which needs obj active and in Edit Mode with everything selected."""
+    for other in bpy.context.view_layer.objects:
+        other.select_set(other == obj)
+    bpy.context.view_layer.objects.active = obj
+    if not obj.data.uv_layers:
+        obj.data.uv_layers.new(name="UVMap")
+    bpy.ops.object.mode_set(mode="EDIT")
+    bpy.ops.mesh.select_all(action="SELECT")
+    bpy.ops.uv.smart_project(island_margin=0.02)
+    bpy.ops.object.mode_set(mode="OBJECT")
+
+
+def checker_pixels(size=512, cells=16, light=(0.93, 0.87, 0.72), dark=(0.30, 0.17, 0.09)):
+    u, v = np.meshgrid(np.arange(size), np.arange(size))
+    odd = ((u * cells // size + v * cells // size) % 2).astype(bool)
+    return np.where(odd[..., None], np.array(dark), np.array(light))
+
+
+def scale_pixels(size=512, cells=12, seed=5):
+    """Reptile scales: the cells of jittered seeds on a torus (so the image tiles), each a shade of green
+    darkening towards its border."""
+    rng = np.random.default_rng(seed)
+    seeds = (np.stack(np.meshgrid(np.arange(cells), np.arange(cells)), -1).reshape(-1, 2)
+             + rng.uniform(0.15, 0.85, (cells * cells, 2))) / cells
+    shade = rng.uniform(0.0, 1.0, len(seeds))
+    u, v = np.meshgrid((np.arange(size) + 0.5) / size, (np.arange(size) + 0.5) / size)
+    pixels = np.stack([u.ravel(), v.ravel()], -1)
+    nearest = np.full(len(pixels), np.inf)
+    second = np.full(len(pixels), np.inf)
+    owner = np.zeros(len(pixels), dtype=int)
+    for k, point in enumerate(seeds):
+        delta = np.abs(pixels - point)
+        d = np.linalg.norm(np.minimum(delta, 1.0 - delta), axis=1)
+        closer = d < nearest
+        second = np.where(closer, nearest, np.minimum(second, d))
+        owner = np.where(closer, k, owner)
+        nearest = np.minimum(nearest, d)
+    edge = np.clip((second - nearest) * cells * 2.5, 0.0, 1.0) ** 0.5  # 0 on a cell border
+    base = np.array([0.20, 0.42, 0.16]) + shade[owner, None] * np.array([0.25, 0.25, 0.05])
+    colour = base * (0.25 + 0.75 * edge[:, None])
+    return colour.reshape(size, size, 3)
+
+
+def image_material(name, rgb):
+    """A material showing a painted image (packed into the .blend) through the mesh's UVs."""
+    height, width, _ = rgb.shape
+    image = bpy.data.images.new(f"{name} texture", width, height, alpha=False)
+    rgba = np.concatenate([rgb, np.ones((height, width, 1))], axis=2).astype(np.float32)
+    image.pixels.foreach_set(rgba.ravel())
+    image.pack()  # the image has no file: the .blend carries it
+    material = bpy.data.materials.new(name)
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    texture = nodes.new("ShaderNodeTexImage")
+    texture.image = image
+    bsdf = nodes["Principled BSDF"]
+    material.node_tree.links.new(texture.outputs["Color"], bsdf.inputs["Base Color"])
+    bsdf.inputs["Roughness"].default_value = 0.6
+    nodes.active = texture  # what Workbench's Texture colour and texture painting show
+    return material
+
+
 def world_bounds(objects):
     points = np.array([tuple(o.matrix_world @ Vector(c)) for o in objects for c in o.bound_box])
     return points.min(0), points.max(0)
@@ -73,9 +138,10 @@ def frame_camera(camera, objects):
     camera.data.ortho_scale = 2.3 * extent
 
 
-def render_tile(scene, camera, shown, path):
+def render_tile(scene, camera, shown, path, engine="BLENDER_WORKBENCH"):
+    scene.render.engine = engine
     for obj in scene.objects:
-        obj.hide_render = obj not in shown and obj.type != "CAMERA"
+        obj.hide_render = obj not in shown and obj.type not in {"CAMERA", "LIGHT"}
     frame_camera(camera, [o for o in shown if o.type == "MESH" and o.parent is None] or shown)
     scene.render.filepath = str(path)
     bpy.ops.render.render(write_still=True)
@@ -103,7 +169,7 @@ def frame_where(scene, value, t):
     return frame
 
 
-def add_label(scene, text, location):
+def add_label(scene, text, location, material):
     curve = bpy.data.curves.new(text, "FONT")
     curve.body = text
     curve.align_x = "CENTER"
@@ -112,6 +178,7 @@ def add_label(scene, text, location):
     label.location = location
     label.rotation_euler = VIEW
     label.color = (0.1, 0.1, 0.1, 1.0)
+    curve.materials.append(material)
     scene.collection.objects.link(label)
     return label
 
@@ -142,9 +209,12 @@ def main():
     scene = bpy.context.scene
 
     source, target = (batch.mesh_object_from_file(bpy.context, path, "y") for path in args.meshes)
-    for obj, color in ((source, SOURCE_COLOR), (target, TARGET_COLOR)):
+    for obj, color, name, pixels in ((source, SOURCE_COLOR, "hide", checker_pixels),
+                                     (target, TARGET_COLOR, "scales", scale_pixels)):
         scale_to_one_size(obj)
         obj.color = color
+        smart_unwrap(obj)
+        obj.data.materials.append(image_material(f"{obj.name} {name}", pixels()))
     bpy.context.view_layer.update()
 
     # What the Morph tab stores: the source, its target and pairs, the frame range.
@@ -168,7 +238,22 @@ def main():
     camera.data.type = "ORTHO"
     scene.collection.objects.link(camera)
     scene.camera = camera
-    scene.render.engine = "BLENDER_WORKBENCH"
+    # EEVEE for the textured tiles (Blender 4.2+ calls it EEVEE Next); Workbench for the sphere maps.
+    eevee = "BLENDER_EEVEE_NEXT" if bpy.app.version >= (4, 2, 0) else "BLENDER_EEVEE"
+    scene.render.engine = eevee
+    scene.eevee.taa_render_samples = 16
+    scene.world = bpy.data.worlds.new("demo world")
+    scene.world.use_nodes = False
+    scene.world.color = (0.55, 0.56, 0.60)  # EEVEE's ambient light and both engines' background
+    sun = bpy.data.objects.new("sun", bpy.data.lights.new("sun", "SUN"))
+    sun.data.energy = 3.0
+    sun.rotation_euler = Euler((math.radians(40), 0.0, math.radians(-20)))
+    scene.collection.objects.link(sun)
+    scene.view_settings.view_transform = "Standard"  # the painted colours as painted, not Filmic's
+    label_material = bpy.data.materials.new("label")
+    label_material.diffuse_color = (0.05, 0.05, 0.05, 1.0)
+    label_material.use_nodes = True
+    label_material.node_tree.nodes["Principled BSDF"].inputs["Base Color"].default_value = (0.02, 0.02, 0.02, 1.0)
     scene.display.shading.light = "STUDIO"
     scene.display.shading.color_type = "OBJECT"
     scene.display.shading.show_cavity = True
@@ -186,11 +271,11 @@ def main():
 
     with tempfile.TemporaryDirectory() as folder:
         tiles = pathlib.Path(folder)
-        top = [render_tile(scene, camera, [source], tiles / "source.png")]
+        top = [render_tile(scene, camera, [source], tiles / "source.png", eevee)]
         for name in (f"{source.name} aligned", f"{target.name} aligned"):
             preview = stages.objects[name]
             top.append(render_tile(scene, camera, [preview, stages.objects[f"{name} pairs"]], tiles / f"{name}.png"))
-        top.append(render_tile(scene, camera, [target], tiles / "target.png"))
+        top.append(render_tile(scene, camera, [target], tiles / "target.png", eevee))
 
         bottom = []
         # The morph control (the object's "morph" property) is t; the shape keys it drives (Target and
@@ -200,8 +285,8 @@ def main():
         for t in (0.0, 0.25, 0.5, 0.75, 1.0):
             frame = frame_where(scene, control, t)
             label = add_label(scene, f"t = {control():.2f}   frame {frame:.1f}",
-                              (0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]), low[2] - 0.3))
-            bottom.append(render_tile(scene, camera, [morph, label], tiles / f"frame_{frame}.png"))
+                              (0.5 * (low[0] + high[0]), 0.5 * (low[1] + high[1]), low[2] - 0.3), label_material)
+            bottom.append(render_tile(scene, camera, [morph, label], tiles / f"frame_{frame}.png", eevee))
             print(f"demo: frame {frame:.2f}: morph = {control():.3f}")
             bpy.data.objects.remove(label)
         save_png([np.concatenate(top, axis=1), np.concatenate(bottom, axis=1)], out / "demo.png")
