@@ -261,13 +261,16 @@ def main():
     scene.render.resolution_percentage = 100
     scene.render.film_transparent = False
 
-    # The saved file plays the morph: inputs hidden, the camera on the result.
+    # The saved file plays and renders the morph: inputs hidden, the stage previews out of renders, the
+    # camera on the result. The tiles below show them again, one by one.
     for obj in (source, target):
         obj.hide_set(True)
         obj.hide_render = True
+    stages.hide_render = True
     frame_camera(camera, [morph])
     scene.frame_set(FRAMES[0])
     bpy.ops.wm.save_as_mainfile(filepath=str(out / "demo.blend"))
+    stages.hide_render = False
 
     with tempfile.TemporaryDirectory() as folder:
         tiles = pathlib.Path(folder)
