@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The demo command: installs, builds, and morphs cow into triceratops (Debian's libcgal-demo meshes,
 # the pairs of examples/cow_triceratops.json): on the CLI (info, param, morph with frames), then in
-# headless Blender through the add-on itself (tools/demo_scene.py: import, scale to one size, pairs on
-# the source, meshmorph.bake and meshmorph.stage_previews), which saves a .blend with the baked morph
-# and renders a contact sheet of the aligned sphere maps and five frames of the baked result.
+# headless Blender through the add-on itself (tools/demo_scene.py: import, scale to one size, UVs and
+# painted textures, pairs on the source, meshmorph.bake with ARAP in-betweens and
+# meshmorph.stage_previews), which saves a .blend with the baked morph and renders (EEVEE, Workbench
+# for the maps) a contact sheet of the textured inputs, the aligned sphere maps and the baked result at
+# t = 0, .25, .5, .75, 1.
 #
 # MESHMORPH_NO_BUILD=1 skips setup and build and uses what build/ and addon/meshmorph/ already hold.
 set -euo pipefail
