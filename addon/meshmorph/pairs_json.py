@@ -171,15 +171,18 @@ def _extent(vertices):
     return float(np.linalg.norm(vertices.max(axis=0) - vertices.min(axis=0))) if len(vertices) else 0.0
 
 
-def _nearest_distances(vertices, points, chunk=256):
+def _nearest_distances(vertices, points):
     """Distance from each point to its nearest vertex; brute force by blocks, as a matrix product, since the add-on
-    has no spatial index and the points are few (a sample or the pairs)."""
+    has no spatial index and the points are few (a sample or the pairs). Blocks of about 4 million distances
+    (32 MB) whatever the mesh's size."""
+    chunk = max(1, 4_000_000 // max(len(vertices), 1))
     squared = np.einsum("ij,ij->i", vertices, vertices)
     out = np.empty(len(points))
     for begin in range(0, len(points), chunk):
         block = points[begin:begin + chunk]
-        d2 = squared[None, :] - 2.0 * block @ vertices.T + np.einsum("ij,ij->i", block, block)[:, None]
-        out[begin:begin + chunk] = np.sqrt(np.maximum(d2.min(axis=1), 0.0))
+        # |p - v|^2 = |p|^2 - 2 p.v + |v|^2; |p|^2 is the same along a row, so added after the minimum.
+        least = (squared[None, :] - 2.0 * block @ vertices.T).min(axis=1) + np.einsum("ij,ij->i", block, block)
+        out[begin:begin + chunk] = np.sqrt(np.maximum(least, 0.0))
     return out
 
 
@@ -189,7 +192,7 @@ def _reflect(points, plane):
     return reflected
 
 
-def symmetry_score(vertices, axis, offset, tolerance, samples=512):
+def symmetry_score(vertices, axis, offset, tolerance, samples=256):
     """The fraction of vertices (evenly spaced in index order, at most samples of them) whose reflection across
     coordinate[axis] = offset lies within tolerance of a vertex."""
     vertices = np.asarray(vertices, dtype=np.float64).reshape(-1, 3)
