@@ -2,8 +2,8 @@
 
 prepare() reads and validates the scene on the main thread and copies the meshes into numpy arrays;
 run() is the library calls and touches no Blender data, so the operator (bake_operators.py) runs it on
-a worker thread (the native code releases the GIL) while a modal timer shows progress; finish() builds
-the result. bake() is the three in a row, for background mode, batch.py and tests. The panel is
+a worker thread (worker.py; the native code releases the GIL) while a modal timer shows progress;
+finish() builds the result. bake() is the three in a row, for background mode, batch.py and tests. The panel is
 bake_panel.py.
 """
 
@@ -149,6 +149,29 @@ def _named(message, job):
     return f"{job.source_name}: {message}"
 
 
+def _inside_out(job):
+    """The names of the closed inputs whose faces point inward (negative volume), as the library gets them."""
+    api = _load_api()
+    return [name for name, V, F in ((job.source_name, job.source_vertices, job.source_faces),
+                                    (job.target_name, job.target_vertices, job.target_faces))
+            if api.info(V, F)["topology"] == "sphere" and api.signed_volume(V, F) < 0]
+
+
+def explained(error, job):
+    """The library's error as the BakeError's message: named by object; an inside-out input named as such
+    (with repair "none" the library sees only that the pairs cannot be aligned); and the job's warnings,
+    since a dropped modifier is often why the morph failed."""
+    message = _named(str(error), job)
+    if job.repair == "none" and not isinstance(error, ValueError):
+        inward = _inside_out(job)
+        if inward:
+            message = (f"{' and '.join(inward)}: the faces point inward (the mesh is inside out: flipped normals), "
+                       "so it cannot be matched to the other mesh; recalculate the normals outside (Edit Mode, "
+                       f"Mesh > Normals > Recalculate Outside) or set Repair to Safe (the library: {message})")
+    warnings = [text for level, text in job.messages if level == "WARNING"]
+    return message + "".join(f"; note {text}" for text in warnings)
+
+
 MORPH_SHARE = 0.9  # of the progress bar; the in-betweens take the rest
 
 
@@ -182,7 +205,7 @@ def run(job, progress=None):
     except api.CancelledError as error:
         raise BakeCancelled(f"{job.source_name}: bake cancelled; nothing was created") from error
     except (api.Error, ValueError) as error:
-        raise BakeError(_named(str(error), job)) from error
+        raise BakeError(explained(error, job)) from error
 
 
 def finish(context, job, result):
@@ -237,17 +260,6 @@ def unexpected(context, error):
     name = source.name if source is not None else context.scene.name
     first = str(error).splitlines()[0] if str(error) else ""
     return BakeError(f"{name}: bake failed ({type(error).__name__}: {first}); see the console")
-
-
-_RUNNING = set()  # the modal bakes in progress (one at a time)
-# After Esc, how long the modal bake waits for the library to stop; it polls the progress callback
-# inside every long loop and stops within 0.5 s (tests/morph/cancel_morph.cpp), so this is a fallback.
-ABANDON_AFTER_SECONDS = 1.0
-
-
-def is_running():
-    """Whether a modal bake is running; the panel greys its Bake button meanwhile."""
-    return bool(_RUNNING)
 
 
 _printed_stage = [None]

@@ -2,7 +2,7 @@
 
 import bpy
 
-from . import bake, bake_operators, bake_result
+from . import bake_operators, bake_result, worker
 
 
 class MESHMORPH_PT_bake(bpy.types.Panel):
@@ -31,10 +31,13 @@ class MESHMORPH_PT_bake(bpy.types.Panel):
         layout.prop(settings, "in_betweens")
         row = layout.row(align=True)
         row.scale_y = 1.4
-        row.enabled = not bake.is_running()
+        busy = worker.is_running()  # a bake or stage previews on the worker
+        row.enabled = not busy
         row.operator(bake_operators.MESHMORPH_OT_bake.bl_idname, icon="SHAPEKEY_DATA",
-                     text="Baking..." if bake.is_running() else None)
-        layout.operator(bake_operators.MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
+                     text="Baking..." if busy else None)
+        row = layout.row()
+        row.enabled = not busy
+        row.operator(bake_operators.MESHMORPH_OT_stage_previews.bl_idname, icon="SPHERE")
         layout.operator("meshmorph.make_morphable", icon="MODIFIER")
         obj = context.active_object
         if obj is not None and obj.meshmorph.role == "RESULT" and bake_result.CONTROL in obj:

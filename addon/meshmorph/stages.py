@@ -21,19 +21,30 @@ def collection_name(source_name, target_name):
     return f"meshmorph stages: {source_name} to {target_name}"
 
 
-def compute_stages(job):
+def prepare(context):
+    """The scene's source and target, validated and copied (a bake.BakeJob; the frame range plays no part)."""
+    return bake.prepare(context, check_frames=False)
+
+
+def cancelled_message(job):
+    return f"{job.source_name}: stage previews cancelled; nothing was created"
+
+
+def compute_stages(job, progress=None):
     """{'source_simplified', 'source_map', 'source_aligned', 'target_...'}; each {'vertices', 'faces'}
     (simplified also 'original_index'); *_simplified absent for disk inputs. map and aligned use the
     input's vertex indexing. They are the stages of the thesis method's morph (api.morph(..., stages=True,
     method="thesis")), whatever the bake's method: the common method's own stage, its triangulation in
-    both domains, has no input vertices to mark the pairs on (it is in the CLI's --stages)."""
+    both domains, has no input vertices to mark the pairs on (it is in the CLI's --stages). Touches no
+    Blender data, so it may run on the worker; progress(fraction, stage) returning False cancels."""
     api = bake._load_api()
     try:
         return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         stages=True, progress=bake._print_progress if bpy.app.background else None,
-                         repair=job.repair, method="thesis")["stages"]
+                         stages=True, progress=progress, repair=job.repair, method="thesis")["stages"]
+    except api.CancelledError as error:
+        raise bake.BakeCancelled(cancelled_message(job)) from error
     except (api.Error, ValueError) as error:
-        raise bake.BakeError(bake._named(str(error), job)) from error
+        raise bake.BakeError(bake.explained(error, job)) from error
 
 
 def _fitting(vertices):
@@ -63,10 +74,21 @@ def _preview(collection, name, vertices, faces, location, color, source, target)
 
 
 def make_previews(context):
-    """Builds (or rebuilds) the stage collection of the scene's source and target: (collection, messages)."""
-    job = bake.prepare(context, check_frames=False)
-    stages = compute_stages(job)
-    source, target = bpy.data.objects[job.source_name], bpy.data.objects[job.target_name]
+    """Builds (or rebuilds) the stage collection of the scene's source and target on this thread:
+    (collection, messages)."""
+    job = prepare(context)
+    collection = build_previews(context, job, compute_stages(job, bake._print_progress if bpy.app.background
+                                                              else None))
+    return collection, job.messages
+
+
+def build_previews(context, job, stages):
+    """The stage collection from compute_stages()'s arrays, replacing the one of an earlier run; its
+    message goes to job.messages."""
+    source, target = bpy.data.objects.get(job.source_name), bpy.data.objects.get(job.target_name)
+    if source is None or target is None:
+        raise bake.BakeError(f"{job.source_name if source is None else job.target_name}: the object was removed "
+                             "while the stages were computed")
 
     name = collection_name(source.name, target.name)
     old = bpy.data.collections.get(name)
@@ -111,4 +133,5 @@ def make_previews(context):
                 group.add([where[i] for i in features if i in where], 1.0, "REPLACE")
             else:
                 group.add(features.tolist(), 1.0, "REPLACE")
-    return collection, job.messages + [("INFO", f"{name}: {len(collection.objects) // 2} previews")]
+    job.messages.append(("INFO", f"{name}: {len(collection.objects) // 2} previews"))
+    return collection
