@@ -1,7 +1,7 @@
 """The bake as an animator runs it, in Blender with a window (under xvfb-run): invoked from the 3D
 viewport it runs modally on a worker thread while the window keeps drawing, makes one result, undo
 removes it and redo brings it back; a second bake cannot start meanwhile; Esc (a real key press through
-XTest) cancels, creates nothing and leaves the undo stack usable.
+XTest) cancels, creates nothing and leaves the undo stack usable (gui_cancel.py times a cancel).
 
 xvfb-run -a -s "-screen 0 1280x800x24" blender --factory-startup --python-exit-code 1 --python blender_tests/gui_bake.py
 """
@@ -20,7 +20,7 @@ import support  # noqa: E402  (needs the path above)
 from xinput import xtest  # noqa: E402
 
 import meshmorph  # noqa: E402
-from meshmorph import api, bake  # noqa: E402
+from meshmorph import api, bake, worker  # noqa: E402
 
 EXAMPLE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "cow_triceratops.json"
 PAIRS = json.loads(EXAMPLE.read_text())["pairs"]
@@ -107,19 +107,19 @@ def steps():
     yield 0.2
     assert not results()
 
-    # Esc, pressed through the X server as a user would, cancels; nothing is created. Each stage is made
-    # to last 4 s on the worker, so the key arrives while the bake runs and the modal bake must give up
-    # waiting for the stage (after ABANDON_AFTER_SECONDS) instead of keeping the user waiting.
+    # Esc, pressed through the X server as a user would, cancels; nothing is created. Each progress call
+    # is made to take 0.05 s longer on the worker, so that the key arrives while this small bake runs (the timing
+    # of a cancel on a large pair is gui_cancel.py's).
     run = bake.run
 
     def slowly(job, progress=None):
-        return run(job, lambda fraction, stage: time.sleep(4.0) is None and progress(fraction, stage))
+        return run(job, lambda fraction, stage: time.sleep(0.05) is None and progress(fraction, stage))
 
     bake.run = slowly
     try:
         before = len(bpy.data.objects), len(bpy.data.meshes)
         assert invoke_bake() == {"RUNNING_MODAL"}
-        assert bake.is_running()
+        job = worker.running()[0]
         try:
             invoke_bake()
         except RuntimeError as error:  # the ERROR report, raised for the calling script
@@ -132,12 +132,15 @@ def steps():
         yield 0.2
         xtest().key("Escape")
         pressed = time.monotonic()
-        for delay in wait_for(lambda: not bake.is_running(), "the bake to end after Esc"):
+        for delay in wait_for(lambda: not worker.is_running(), "the bake to end after Esc"):
             yield delay
         waited = time.monotonic() - pressed
-        print(f"gui: Esc ended the bake after {waited:.1f} s")
-        assert waited < 3.5, waited
-        yield 5.0  # the abandoned worker stops at its next stage; what it returns is dropped
+        print(f"gui: Esc ended the bake after {waited:.2f} s (in '{job.stage}'; the modal operator had the key after "
+              f"{job.cancel_asked_at - pressed:.2f} s, the worker ended {job.ended_at - job.cancel_asked_at:.2f} s "
+              "later)")
+        # The library polls every few ms here, each call 0.05 s longer; then the operator's timer and a loaded machine.
+        assert waited < 2.0, waited
+        yield 0.3
         assert (len(bpy.data.objects), len(bpy.data.meshes)) == before and not results()
     finally:
         bake.run = run

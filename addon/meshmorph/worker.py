@@ -47,6 +47,7 @@ class Worker:
         self.fraction, self.stage = 0.0, "starting"
         self.result = self.error = None
         self.cancel_asked_at = self.stop_told_at = self.ended_at = None
+        self.outcome = self.outcome_at = None  # what the operator returned ({'CANCELLED'}, ...) and when
         self.thread = threading.Thread(target=self._work, name=f"meshmorph {name}", daemon=True)
 
     def start(self):
@@ -169,6 +170,12 @@ class ModalJob:
             context.area.header_text_set(None)
 
     def modal(self, context, event):
+        answer = self._step(context, event)
+        if answer != {"RUNNING_MODAL"}:
+            self._worker.outcome, self._worker.outcome_at = answer, time.monotonic()
+        return answer
+
+    def _step(self, context, event):
         worker = self._worker
         if event.type == "ESC" and event.value == "PRESS":
             worker.request_cancel()
