@@ -166,10 +166,19 @@ def explained(error, job):
         inward = _inside_out(job)
         if inward:
             message = (f"{' and '.join(inward)}: the faces point inward (the mesh is inside out: flipped normals), "
-                       "so it cannot be matched to the other mesh; recalculate the normals outside (Edit Mode, "
+                       "which is likely why it cannot be matched to the other mesh; recalculate the normals outside (Edit Mode, "
                        f"Mesh > Normals > Recalculate Outside) or set Repair to Safe (the library: {message})")
     warnings = [text for level, text in job.messages if level == "WARNING"]
     return message + "".join(f"; note {text}" for text in warnings)
+
+
+def warn_inside_out(job):
+    """With repair "none" a morph with an inside-out input can still succeed (the thesis method does):
+    says so in job.messages, since the result then faces inward too."""
+    if job.repair == "none":
+        job.messages.extend(("WARNING", f"{name}: the faces point inward (the mesh is inside out: flipped "
+                                        "normals), and so do the result's; Repair Safe turns them outward")
+                            for name in _inside_out(job))
 
 
 MORPH_SHARE = 0.9  # of the progress bar; the in-betweens take the rest
@@ -199,6 +208,7 @@ def run(job, progress=None):
         result["report"]["seconds"]["in_betweens"] = time.perf_counter() - started
         inputs = {"source": (job.source_vertices, job.source_faces), "target": (job.target_vertices, job.target_faces)}
         result["carried"] = carry.carry(api, inputs, job.surfaces, result)  # UVs, colours, materials, shading
+        warn_inside_out(job)
         if progress is not None:
             progress(1.0, "done")
         return result

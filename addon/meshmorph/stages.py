@@ -39,12 +39,14 @@ def compute_stages(job, progress=None):
     Blender data, so it may run on the worker; progress(fraction, stage) returning False cancels."""
     api = bake._load_api()
     try:
-        return api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                         stages=True, progress=progress, repair=job.repair, method="thesis")["stages"]
+        stages = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
+                           stages=True, progress=progress, repair=job.repair, method="thesis")["stages"]
     except api.CancelledError as error:
         raise bake.BakeCancelled(cancelled_message(job)) from error
     except (api.Error, ValueError) as error:
         raise bake.BakeError(bake.explained(error, job)) from error
+    bake.warn_inside_out(job)
+    return stages
 
 
 def _fitting(vertices):
