@@ -13,7 +13,7 @@ Each time a real Esc (XTest) is pressed while the worker is in the library, and 
   more than 0.5 s per second, which shows the measurement sees the worker);
 - nothing is left behind: the counts of objects, meshes and collections are as before.
 Last a bake is started and Blender quit under it (the operator's cancel stops the worker); the harness
-(exit_status.py) checks how Blender exits.
+(quit_status.py) checks how Blender exits.
 
 xvfb-run -a -s "-screen 0 1280x800x24" blender --factory-startup --python-exit-code 1 --python blender_tests/gui_cancel.py
 """
@@ -43,10 +43,11 @@ TIMEOUT = 300.0
 NATIVE_BOUND = 0.5  # issue 12: the library returns within 0.5 s of being asked to stop
 ESC_BOUND = 1.0  # key press to CANCELLED: the native 0.5 s and up to 0.5 s for the event loop under load
 CPU_BOUND = 0.2  # s of CPU time over the second after the cancel
-# Esc comes this long into the parameterization, the longest stage of both (10-15 s here), which polls
-# the cancel every 0.35 s at most. The repair and validation before it poll only at their ends (0.6-1.6 s
-# on this pair), and so do some ends of the thesis method's metamesh and measuring stages (up to 4 s):
-# there the library misses the 0.5 s bound today, which this test does not hide; it names the stage.
+# Esc comes SECONDS_IN_STAGE into the parameterization, the longest stage of both (10-15 s here), which polls
+# the cancel every 0.35 s at most. The repair before it polls only at its start (0.3-0.5 s on this pair
+# on a quiet machine, 0.6-1.6 s under a load of 4-5 on 2 cores, when some stage ends of the thesis
+# method went 3-4 s without a poll too): a cancel there can miss the 0.5 s bound. This test covers
+# the parameterization only, and prints the stage the key came in.
 IN_STAGE = "parameterize"
 SECONDS_IN_STAGE = 1.5
 
@@ -181,8 +182,8 @@ def cancel_with_esc(operator, label):
     print(f"gui_cancel: {label}: Esc at {pressed - started:.1f} s in '{stage}' ({job.fraction:.0%}); "
           f"key to modal {job.cancel_asked_at - pressed:.3f} s, modal to library told "
           f"{job.stop_told_at - job.cancel_asked_at:.3f} s, library told to worker ended "
-          f"{job.ended_at - job.stop_told_at:.3f} s (cancel set to worker ended {job.ended_at - job.cancel_asked_at:.3f}"
-          f" s), worker ended to {sorted(job.outcome)[0]} "
+          f"{job.ended_at - job.stop_told_at:.3f} s (cancel set to worker ended "
+          f"{job.ended_at - job.cancel_asked_at:.3f} s), worker ended to {sorted(job.outcome)[0]} "
           f"{job.outcome_at - job.ended_at:.3f} s; key to {sorted(job.outcome)[0]} {esc:.3f} s "
           f"(seen by the test after {ended - pressed:.3f} s); threads {threads_before} before, {threads_after} "
           f"after; CPU {cpu_running:.2f} s in the second before Esc, {cpu_after:.2f} s in the second after",

@@ -88,7 +88,8 @@ def test_inside_out_with_repair_none_is_named_inside_out():
     before = fingerprint(source), fingerprint(target)
     # Either method may refuse (the pairs cannot be aligned without folding) or bake a result that faces
     # inward (seen both ways with the common method on this pair); either way the message says why.
-    runs = [("COMMON", lambda: bake.bake(bpy.context)[1].messages), ("THESIS", lambda: bake.bake(bpy.context)[1].messages),
+    runs = [("COMMON", lambda: bake.bake(bpy.context)[1].messages),
+            ("THESIS", lambda: bake.bake(bpy.context)[1].messages),
             ("THESIS", lambda: stages.make_previews(bpy.context)[1])]
     for method, make in runs:
         bpy.context.scene.meshmorph.method = method
@@ -99,7 +100,8 @@ def test_inside_out_with_repair_none_is_named_inside_out():
             assert str(error).startswith(INWARD) and "Repair to Safe" in str(error), str(error)
         else:
             print(f"  {method}: made, with a warning")
-            assert ("WARNING", f"{INWARD}, and so do the result's; Repair Safe turns them outward") in messages, messages
+            warning = ("WARNING", f"{INWARD}, and so do the result's; Repair Safe turns them outward")
+            assert warning in messages, messages
     assert (fingerprint(source), fingerprint(target)) == before
 
 

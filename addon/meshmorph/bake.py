@@ -3,8 +3,8 @@
 prepare() reads and validates the scene on the main thread and copies the meshes into numpy arrays;
 run() is the library calls and touches no Blender data, so the operator (bake_operators.py) runs it on
 a worker thread (worker.py; the native code releases the GIL) while a modal timer shows progress;
-finish() builds the result. bake() is the three in a row, for background mode, batch.py and tests. The panel is
-bake_panel.py.
+finish() builds the result. bake() is the three in a row, for background mode, batch.py and tests. The
+panel is bake_panel.py.
 """
 
 import time
@@ -166,8 +166,9 @@ def explained(error, job):
         inward = _inside_out(job)
         if inward:
             message = (f"{' and '.join(inward)}: the faces point inward (the mesh is inside out: flipped normals), "
-                       "which is likely why it cannot be matched to the other mesh; recalculate the normals outside (Edit Mode, "
-                       f"Mesh > Normals > Recalculate Outside) or set Repair to Safe (the library: {message})")
+                       "which is likely why it cannot be matched to the other mesh; recalculate the normals "
+                       "outside (Edit Mode, Mesh > Normals > Recalculate Outside) or set Repair to Safe (the "
+                       f"library: {message})")
     warnings = [text for level, text in job.messages if level == "WARNING"]
     return message + "".join(f"; note {text}" for text in warnings)
 
