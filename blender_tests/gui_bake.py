@@ -108,8 +108,8 @@ def steps():
     assert not results()
 
     # Esc, pressed through the X server as a user would, cancels; nothing is created. Each progress call
-    # is made to take 0.05 s longer on the worker, so that the key arrives while this small bake runs (the timing
-    # of a cancel on a large pair is gui_cancel.py's).
+    # is made to take 0.05 s longer on the worker, so that the key arrives while this small bake runs
+    # (the timing of a cancel on a large pair is gui_cancel.py's).
     run = bake.run
 
     def slowly(job, progress=None):
@@ -117,6 +117,7 @@ def steps():
 
     bake.run = slowly
     try:
+        yield from support.settled()  # after the undo, so that the key is not kept waiting by a redraw
         before = len(bpy.data.objects), len(bpy.data.meshes)
         assert invoke_bake() == {"RUNNING_MODAL"}
         job = worker.running()[0]
@@ -138,8 +139,9 @@ def steps():
         print(f"gui: Esc ended the bake after {waited:.2f} s (in '{job.stage}'; the modal operator had the key after "
               f"{job.cancel_asked_at - pressed:.2f} s, the worker ended {job.ended_at - job.cancel_asked_at:.2f} s "
               "later)")
-        # The library polls every few ms here, each call 0.05 s longer; then the operator's timer and a loaded machine.
-        assert waited < 2.0, waited
+        # gui_cancel.py's bound: the library's 0.5 s (its polls come every few ms here, each 0.05 s longer)
+        # and up to 0.5 s for the event loop, which has settled.
+        assert waited < 1.0, waited
         yield 0.3
         assert (len(bpy.data.objects), len(bpy.data.meshes)) == before and not results()
     finally:

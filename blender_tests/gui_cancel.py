@@ -118,28 +118,6 @@ def wait_for(condition, what, step=0.01):
         yield step
 
 
-def settled():
-    """Yields until Blender's main loop keeps time (a timer every 0.02 s, none late by more than 0.1 s
-    over a second): after the large meshes are made, Blender is busy with them for several seconds."""
-    ticks = []
-
-    def tick():
-        ticks.append(time.monotonic())
-        return 0.02
-
-    bpy.app.timers.register(tick, first_interval=0.02)
-    start = time.monotonic()
-    while True:
-        yield 1.0
-        recent = [t for t in ticks if t > time.monotonic() - 1.0]
-        if len(recent) > 10 and max(b - a for a, b in zip(recent, recent[1:])) < 0.1:
-            break
-        if time.monotonic() - start > 60:
-            raise AssertionError("Blender's main loop did not settle within 60 s")
-    bpy.app.timers.unregister(tick)
-    print(f"gui_cancel: Blender settled after {time.monotonic() - start:.1f} s", flush=True)
-
-
 def invoke(operator):
     with bpy.context.temp_override(**view3d()):
         return operator("INVOKE_DEFAULT")
@@ -205,7 +183,8 @@ def cancel_with_esc(operator, label):
 def steps():
     print(f"gui_cancel: Blender {bpy.app.version_string}", flush=True)  # for quit_status.py
     set_up()
-    yield from settled()
+    yield from support.settled()
+    print("gui_cancel: Blender's main loop keeps time", flush=True)
     yield from cancel_with_esc(bpy.ops.meshmorph.bake, "bake")
     yield from cancel_with_esc(bpy.ops.meshmorph.stage_previews, "stage previews")
     print("gui_cancel: all checks passed", flush=True)

@@ -1,9 +1,11 @@
-"""Shared set-up for the tests that run inside Blender: the add-on on sys.path, a fresh file, and
-a tiny check runner that fails the Blender process (exit code 1) on the first broken assertion."""
+"""Shared set-up for the tests that run inside Blender: the add-on on sys.path, a fresh file, a tiny
+check runner that fails the Blender process (exit code 1) on the first broken assertion, and for the
+GUI tests a wait for Blender's main loop to settle."""
 
 import os
 import pathlib
 import sys
+import time
 import traceback
 
 import bpy
@@ -36,3 +38,27 @@ def run_tests(namespace):
     print(f"{len(tests) - failed} passed, {failed} failed")
     if failed or not tests:
         raise SystemExit(1)
+
+
+def settled(timeout=60.0):
+    """For GUI tests driven by a timer generator: yields until Blender's main loop keeps time (a timer
+    every 0.02 s, none late by more than 0.1 s over a second). After large meshes are made or an undo,
+    Blender is busy for seconds, and a key pressed then waits for it."""
+    ticks = []
+
+    def tick():
+        ticks.append(time.monotonic())
+        return 0.02
+
+    bpy.app.timers.register(tick, first_interval=0.02)
+    start = time.monotonic()
+    try:
+        while True:
+            yield 1.0
+            recent = [t for t in ticks if t > time.monotonic() - 1.0]
+            if len(recent) > 10 and max(b - a for a, b in zip(recent, recent[1:])) < 0.1:
+                return
+            if time.monotonic() - start > timeout:
+                raise AssertionError(f"Blender's main loop did not settle within {timeout:.0f} s")
+    finally:
+        bpy.app.timers.unregister(tick)
