@@ -144,6 +144,11 @@ def cancel_with_esc(operator, label):
     cpu_running = cpu_seconds() - cpu_running
     assert job.thread.is_alive() and job.stage == IN_STAGE, (label, job.stage)
     stage = job.stage
+    if os.environ.get("MESHMORPH_ARTIFACT_DIR"):  # the status bar's progress, for a person to look at
+        path = os.path.join(os.environ["MESHMORPH_ARTIFACT_DIR"], f"cancel_{label.replace(' ', '_')}.png")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with bpy.context.temp_override(**view3d()):
+            bpy.ops.screen.screenshot(filepath=path)
     context = view3d()
     xtest().move(context["window"], context["area"].x + 100, context["area"].y + 100)
     xtest().key("Escape")
