@@ -3,9 +3,10 @@ operator mixin that shows its progress and cancels it on Esc. Bake Morph and Sta
 
 The job is split as bake.py's is: prepare (main thread, reads Blender data), run (the worker, touches
 no Blender data; the native code releases the GIL) and finish (main thread, builds the result). A
-cancel is asked through the progress callback, which the library polls inside its long loops and
-answers within 0.5 s (tests/morph/cancel_morph.cpp); the operator ends only once the worker has, so
-nothing runs on after a cancel and quitting finds no native code in flight.
+cancel is asked through the progress callback, which the library polls inside its long loops, so it
+stops within 0.5 s (tests/morph/cancel_morph.cpp; the input repair at the start polls only at its end,
+0.3-0.5 s on a 46k-vertex pair); the operator ends only once the worker has, so nothing runs on after a
+cancel and quitting finds no native code in flight.
 """
 
 import atexit
@@ -38,8 +39,8 @@ def running():
 
 class Worker:
     """run(progress) on a thread of its own. progress(fraction, stage) says stop once cancel is set. The
-    times (time.monotonic) are kept for tests and the console: when stop was asked (Esc), when the
-    library was first told to stop, and when the thread ended."""
+    times (time.monotonic) are kept for the tests that time a cancel: when stop was asked (Esc), when
+    the library was first told to stop, and when the thread ended."""
 
     def __init__(self, name, run):
         self._run = run
