@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "detail/parallel_for.h"
+#include "closed_pieces.h"
 #include "detail/union_find.h"
 #include "face_rotations.h"
 #include "meshmorph/error.h"
@@ -29,8 +30,13 @@ struct FaceTerm {
   std::array<int, 3> from{}, to{};
 };
 
-struct ArapInterpolator::State {
+namespace {
+
+// What the constructor computes and every frame reads (ArapInterpolator::State is this, named so that
+// the helpers below can take it).
+struct Precomputed {
   MatrixX3d source, target;
+  MatrixX3i F;
   std::vector<FaceTerm> terms;
   std::vector<int> unknown;           // per vertex: its row in the system, or -1 (held, or in no face)
   std::vector<int> piece;             // per vertex: its connected piece, or -1 (in no face with a gradient)
@@ -40,9 +46,71 @@ struct ArapInterpolator::State {
   int degenerate = 0;
   double factorization_seconds = 0;
   std::unique_ptr<detail::SpdSolver> solver;
+  bool keep_blended_volume = true;
+  detail::ClosedPieces closed;                  // the pieces whose volume is blended
+  std::vector<double> six_volume0, six_volume1;  // per closed piece, at the two ends
 };
 
-namespace {
+// Each closed piece scaled about its weighted centroid so that six times its volume is `wanted`.
+void scale_to_volumes(const Precomputed& s, const std::vector<double>& wanted, MatrixX3d& V) {
+  if (s.closed.count == 0) return;
+  const std::vector<double> now = detail::six_volumes(V, s.F, s.closed);
+  std::vector<Eigen::RowVector3d> moment(s.closed.count, Eigen::RowVector3d::Zero());
+  std::vector<double> mass(s.closed.count, 0.0), scale(s.closed.count, 1.0);
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    if (const int p = s.closed.of_vertex[v]; p >= 0) {
+      moment[p] += s.vertex_weight[v] * V.row(v);
+      mass[p] += s.vertex_weight[v];
+    }
+  for (int p = 0; p < s.closed.count; ++p) {
+    if (mass[p] > 0) moment[p] /= mass[p];
+    // A frame turned inside out (or a blend through zero) has no positive scale that fixes it.
+    if (wanted[p] / now[p] > 0 && std::isfinite(wanted[p] / now[p])) scale[p] = std::cbrt(wanted[p] / now[p]);
+  }
+  for (Eigen::Index v = 0; v < V.rows(); ++v)
+    if (const int p = s.closed.of_vertex[v]; p >= 0 && scale[p] != 1.0)
+      V.row(v) = moment[p] + scale[p] * (V.row(v) - moment[p]);
+}
+
+// The Poisson fit of the wanted gradients at t, added to `out` (the linear blend on entry).
+void add_fitted_offset(const Precomputed& s, double t, MatrixX3d& out) {
+  // Solved for the offset from the linear blend: its wanted edge is G(t) e0 minus the blend's edge
+  // e0 + t delta, which is exactly zero at t = 0 and zero to rounding at t = 1, so the middle meets both ends.
+  std::vector<std::array<Eigen::Vector3d, 3>> residual(s.terms.size());
+  detail::parallel_for(s.terms.size(), [&](std::size_t i) {
+    const FaceTerm& term = s.terms[i];
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(t * term.angle, term.axis).toRotationMatrix();
+    const Eigen::Matrix3d G_minus_I =
+        R * ((1.0 - t) * Eigen::Matrix3d::Identity() + t * term.stretch) - Eigen::Matrix3d::Identity();
+    for (int k = 0; k < 3; ++k) residual[i][k] = term.weight[k] * (G_minus_I * term.e0[k] - t * term.delta[k]);
+  });
+  // Row-major while scattering: each update touches one contiguous row.
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> B = Eigen::MatrixXd::Zero(s.unknowns, 3);
+  for (std::size_t i = 0; i < s.terms.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int ia = s.unknown[s.terms[i].from[k]], ib = s.unknown[s.terms[i].to[k]];
+      if (ib >= 0) B.row(ib) += residual[i][k].transpose();
+      if (ia >= 0) B.row(ia) -= residual[i][k].transpose();
+    }
+  const Eigen::MatrixXd offset = s.solver->solve(B);
+
+  // Each piece's weighted centroid of the offset goes to zero: the blend already has the blended centroid.
+  std::vector<Eigen::Vector3d> moment(s.pieces, Eigen::Vector3d::Zero());
+  std::vector<double> mass(s.pieces, 0.0);
+  for (Eigen::Index v = 0; v < out.rows(); ++v) {
+    if (s.piece[v] < 0) continue;
+    mass[s.piece[v]] += s.vertex_weight[v];
+    if (s.unknown[v] >= 0) moment[s.piece[v]] += s.vertex_weight[v] * offset.row(s.unknown[v]).transpose();
+  }
+  for (int p = 0; p < s.pieces; ++p)
+    if (mass[p] > 0) moment[p] /= mass[p];
+  for (Eigen::Index v = 0; v < out.rows(); ++v) {
+    if (s.piece[v] < 0) continue;
+    Eigen::RowVector3d d = -moment[s.piece[v]].transpose();
+    if (s.unknown[v] >= 0) d += offset.row(s.unknown[v]);
+    out.row(v) += d;
+  }
+}
 
 void report(const ArapInterpolationOptions& options, double fraction) {
   if (options.progress && !options.progress(fraction)) throw CancelledError("shape interpolation cancelled");
@@ -53,6 +121,8 @@ double vertex_area_share(const VerticesRef& V, const Eigen::Vector3i& f) {
 }
 
 }  // namespace
+
+struct ArapInterpolator::State : Precomputed {};
 
 ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
                                    const ArapInterpolationOptions& options)
@@ -67,6 +137,7 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
   State& s = *state_;
   s.source = source;
   s.target = target;
+  s.F = F;
   report(options, 0.0);
 
   const double diagonal = nv ? (source.colwise().maxCoeff() - source.colwise().minCoeff()).norm() : 0.0;
@@ -92,6 +163,12 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
       s.vertex_weight[face[k]] += share;
       if (!rotations.skipped[f]) in_face[face[k]] = 1;
     }
+  }
+  s.keep_blended_volume = options.keep_blended_volume;
+  if (s.keep_blended_volume) {
+    s.closed = detail::closed_pieces(F, nv);
+    s.six_volume0 = detail::six_volumes(source, F, s.closed);
+    s.six_volume1 = detail::six_volumes(target, F, s.closed);
   }
   s.piece.assign(nv, -1);
   s.unknown.assign(nv, -1);
@@ -166,43 +243,11 @@ MatrixX3d ArapInterpolator::at(double t) const {
   if (t == 0.0) return s.source;
   if (t == 1.0) return s.target;
   MatrixX3d out = (1.0 - t) * s.source + t * s.target;
-  if (s.unknowns == 0) return out;
-
-  // Solved for the offset from the linear blend: its wanted edge is G(t) e0 minus the blend's edge
-  // e0 + t delta, which is exactly zero at t = 0 and zero to rounding at t = 1, so the middle meets both ends.
-  std::vector<std::array<Eigen::Vector3d, 3>> residual(s.terms.size());
-  detail::parallel_for(s.terms.size(), [&](std::size_t i) {
-    const FaceTerm& term = s.terms[i];
-    const Eigen::Matrix3d R = Eigen::AngleAxisd(t * term.angle, term.axis).toRotationMatrix();
-    const Eigen::Matrix3d G_minus_I =
-        R * ((1.0 - t) * Eigen::Matrix3d::Identity() + t * term.stretch) - Eigen::Matrix3d::Identity();
-    for (int k = 0; k < 3; ++k) residual[i][k] = term.weight[k] * (G_minus_I * term.e0[k] - t * term.delta[k]);
-  });
-  // Row-major while scattering: each update touches one contiguous row.
-  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> B = Eigen::MatrixXd::Zero(s.unknowns, 3);
-  for (std::size_t i = 0; i < s.terms.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      const int ia = s.unknown[s.terms[i].from[k]], ib = s.unknown[s.terms[i].to[k]];
-      if (ib >= 0) B.row(ib) += residual[i][k].transpose();
-      if (ia >= 0) B.row(ia) -= residual[i][k].transpose();
-    }
-  const Eigen::MatrixXd offset = s.solver->solve(B);
-
-  // Each piece's weighted centroid of the offset goes to zero: the blend already has the blended centroid.
-  std::vector<Eigen::Vector3d> moment(s.pieces, Eigen::Vector3d::Zero());
-  std::vector<double> mass(s.pieces, 0.0);
-  for (Eigen::Index v = 0; v < out.rows(); ++v) {
-    if (s.piece[v] < 0) continue;
-    mass[s.piece[v]] += s.vertex_weight[v];
-    if (s.unknown[v] >= 0) moment[s.piece[v]] += s.vertex_weight[v] * offset.row(s.unknown[v]).transpose();
-  }
-  for (int p = 0; p < s.pieces; ++p)
-    if (mass[p] > 0) moment[p] /= mass[p];
-  for (Eigen::Index v = 0; v < out.rows(); ++v) {
-    if (s.piece[v] < 0) continue;
-    Eigen::RowVector3d d = -moment[s.piece[v]].transpose();
-    if (s.unknown[v] >= 0) d += offset.row(s.unknown[v]);
-    out.row(v) += d;
+  if (s.unknowns > 0) add_fitted_offset(s, t, out);
+  if (s.keep_blended_volume) {
+    std::vector<double> wanted(s.closed.count);
+    for (int p = 0; p < s.closed.count; ++p) wanted[p] = (1.0 - t) * s.six_volume0[p] + t * s.six_volume1[p];
+    scale_to_volumes(s, wanted, out);
   }
   return out;
 }

@@ -4,7 +4,8 @@
 // G(t) = R(t) ((1 - t) I + t S) with R(t) = exp(t log R), and the vertices at t are the least-squares
 // (Poisson) fit of those gradients (Alexa et al. 2000; Xu et al. 2005). The rotation logs are made
 // consistent over the face adjacency, so that a limb turning by more than 180 degrees does not flip
-// (Kircher and Garland 2008; Baek et al. 2015).
+// (Kircher and Garland 2008; Baek et al. 2015). By default each closed piece is then scaled about its
+// centroid so that it encloses the blend of the two end volumes (see keep_blended_volume).
 
 #include <functional>
 #include <memory>
@@ -29,6 +30,13 @@ struct ArapInterpolationOptions {
   // gradient (their cotangent weights would be infinite); their vertices follow their other faces.
   double degenerate_area = 1e-14;
   PoissonSolver solver = PoissonSolver::kSimplicialLDLT;  // kCholmod falls back to it when not built in
+  // Scale each closed piece uniformly about its centroid so that its signed volume at t is
+  // (1 - t) V0 + t V1. The fit keeps each face's shape but not the enclosed volume (it overshoots by up
+  // to 7 % on real pairs, and cannot follow the blend even for a uniform scale s, which it
+  // interpolates as (1 - t) + t s); a uniform scale changes no angle, rotation or intersection and is
+  // 1 at both ends. Pieces with a boundary (a disk encloses no volume) and frames whose volume has the
+  // other sign than the blend are left as solved.
+  bool keep_blended_volume = true;
   // Called with the fraction of the precomputation done; returning false cancels (CancelledError).
   std::function<bool(double)> progress;
 };
@@ -50,7 +58,8 @@ class ArapInterpolator {
 
   // #V by 3 positions at t: exactly `source` at t = 0 and `target` at t = 1, continuous with them in
   // between. Each piece's centroid (vertices weighted by their mean source/target area) follows the
-  // linear blend of its two end centroids. t outside [0, 1] extrapolates. Thread-safe (const).
+  // linear blend of its two end centroids; with keep_blended_volume, each closed piece's volume
+  // follows the blend of its two end volumes. t outside [0, 1] extrapolates. Thread-safe (const).
   MatrixX3d at(double t) const;
 
   // The solver the factorization used (kSimplicialLDLT when CHOLMOD was asked for but not built in).
