@@ -1,7 +1,8 @@
 // Tests of meshmorph/interpolate/shape_interpolation.h: the ends are the inputs and the solve meets them;
 // rigid turns (by 90 and, with the hint, by 270 degrees) stay rigid; a twist past 180 degrees along a
-// bar is followed without a flip; a uniform scale stays a scale; zero-area faces give no NaN; open
-// meshes work and every piece's centroid follows the blend of its end centroids.
+// bar is followed without a flip; a uniform scale stays a scale; every closed piece's volume follows the
+// blend of its end volumes (open ones are left as solved); zero-area faces give no NaN; open meshes work
+// and every piece's centroid follows the blend of its end centroids.
 
 #include "meshmorph/interpolate/shape_interpolation.h"
 
@@ -165,20 +166,86 @@ TEST(ArapInterpolator, TwistPastHalfATurnAlongABarDoesNotFlip) {
   EXPECT_LT(signed_volume(blend(m.V, target, 0.5), m.F) / (0.5 * (v0 + v1)), 0.9);
 }
 
-TEST(ArapInterpolator, UniformScaleStaysAScale) {
-  // Every face's stretch is the same in-plane scale s, so the in-between is the sphere scaled by
-  // (1 - t) + t s, which here the linear blend also is; its volume is that scale cubed.
+TEST(ArapInterpolator, UniformScaleStaysAScaleWithTheBlendedVolume) {
+  // Every face's stretch is the same in-plane scale s = 2, so the fit alone is the sphere scaled by
+  // (1 - t) + t s, whose volume (1 + t)^3 is 25 % under the blend (1 - t) + t s^3 at t = 0.5. The
+  // default scales it on to the blended volume about the centre, so it stays a sphere.
   const TriangleMesh m = test::icosphere(3);
   const Eigen::RowVector3d centre(0.5, -1, 2);
   const MatrixX3d source = m.V.rowwise() + centre;
   const MatrixX3d target = (2.0 * m.V).rowwise() + centre;
-  const ArapInterpolator arap(m.F, source, target);
+  ArapInterpolationOptions unscaled_options;
+  unscaled_options.keep_blended_volume = false;
+  const ArapInterpolator arap(m.F, source, target), unscaled(m.F, source, target, unscaled_options);
+  EXPECT_EQ(arap.at(0.0), source);
+  EXPECT_EQ(arap.at(1.0), target);
   const double volume = signed_volume(source, m.F);
   for (double t : {0.25, 0.5, 0.75}) {
+    const double blended = (1 - t) + 8 * t;
     const MatrixX3d V = arap.at(t);
-    EXPECT_LT(max_distance(V, blend(source, target, t)), 1e-6 * diagonal(source)) << "t = " << t;
-    EXPECT_NEAR(signed_volume(V, m.F) / volume, std::pow(1 + t, 3), 1e-6) << "t = " << t;
+    EXPECT_NEAR(signed_volume(V, m.F) / volume, blended, 1e-9 * blended) << "t = " << t;
+    const MatrixX3d sphere = (std::cbrt(blended) * m.V).rowwise() + centre;
+    EXPECT_LT(max_distance(V, sphere), 1e-6 * diagonal(source)) << "t = " << t;
+    const MatrixX3d W = unscaled.at(t);
+    EXPECT_LT(max_distance(W, blend(source, target, t)), 1e-6 * diagonal(source)) << "t = " << t;
+    EXPECT_NEAR(signed_volume(W, m.F) / volume, std::pow(1 + t, 3), 1e-6) << "t = " << t;
   }
+}
+
+TEST(ArapInterpolator, EachClosedPieceFollowsItsOwnBlendedVolume) {
+  // Two spheres in one mesh: the first grows to three times its size, the second turns rigidly. One
+  // scale for the whole mesh would either leave the first short or swell the second.
+  const TriangleMesh m = test::two_icospheres(2);
+  const Eigen::Index half = m.V.rows() / 2;
+  const MatrixX3i F0 = m.F.topRows(m.F.rows() / 2), F1 = m.F.bottomRows(m.F.rows() / 2);
+  ASSERT_LT(F0.maxCoeff(), half);
+  ASSERT_GE(F1.minCoeff(), half);
+  MatrixX3d target = m.V;
+  target.topRows(half) *= 3.0;
+  const Eigen::RowVector3d second_centre = m.V.bottomRows(m.V.rows() - half).colwise().mean();
+  target.bottomRows(m.V.rows() - half) =
+      turned(m.V.bottomRows(m.V.rows() - half), deg(80), {1, 1, 0}, second_centre, {0, 1, 0});
+  const ArapInterpolator arap(m.F, m.V, target);
+  const double first = signed_volume(m.V, F0), second = signed_volume(m.V, F1);
+  for (double t : {0.25, 0.5, 0.75}) {
+    const MatrixX3d V = arap.at(t);
+    const double wanted = (1 - t) * first + t * 27 * first;
+    EXPECT_NEAR(signed_volume(V, F0), wanted, 1e-9 * wanted) << "t = " << t;
+    EXPECT_NEAR(signed_volume(V, F1), second, 1e-6 * second) << "t = " << t;
+  }
+}
+
+TEST(ArapInterpolator, PiecesWithABoundaryAreLeftAsSolved) {
+  // A disk encloses no volume: the default must not touch it.
+  const TriangleMesh m = test::disk_grid(12);
+  MatrixX3d target = 1.5 * m.V;
+  target.col(2) += m.V.col(0).array().square().matrix();
+  ArapInterpolationOptions unscaled;
+  unscaled.keep_blended_volume = false;
+  const ArapInterpolator a(m.F, m.V, target), b(m.F, m.V, target, unscaled);
+  for (double t : {0.25, 0.5, 0.75}) EXPECT_EQ(a.at(t), b.at(t)) << "t = " << t;
+}
+
+TEST(ArapInterpolator, RealMeshStretchedAndTurnedKeepsTheBlendedVolume) {
+  // The cow stretched along its length, flattened across it and turned: a change of shape the fit
+  // does not follow in volume, while the default lands on the blend and keeps its position.
+  const TriangleMesh m = test::load_real_mesh("cow");
+  MatrixX3d stretched = m.V;
+  stretched.col(0) *= 1.8;
+  stretched.col(1) *= 0.7;
+  const MatrixX3d target = turned(stretched, deg(70), {0, 1, 1}, m.V.colwise().mean());
+  ArapInterpolationOptions unscaled_options;
+  unscaled_options.keep_blended_volume = false;
+  const ArapInterpolator arap(m.F, m.V, target), unscaled(m.F, m.V, target, unscaled_options);
+  const double v0 = signed_volume(m.V, m.F), v1 = signed_volume(target, m.F);
+  const MatrixX3d V = arap.at(0.5), W = unscaled.at(0.5);
+  const double wanted = 0.5 * (v0 + v1);
+  EXPECT_NEAR(signed_volume(V, m.F) / wanted, 1.0, 1e-9);
+  EXPECT_GT(std::abs(signed_volume(W, m.F) / wanted - 1), 1e-3);  // there was something to correct
+  const Eigen::RowVector3d c = 0.5 * (weighted_centroid(m.V, m.F, m.V, target) + weighted_centroid(target, m.F, m.V, target));
+  EXPECT_LT((weighted_centroid(V, m.F, m.V, target) - c).norm(), 1e-9 * diagonal(m.V));
+  EXPECT_EQ(arap.at(0.0), m.V);
+  EXPECT_EQ(arap.at(1.0), target);
 }
 
 TEST(ArapInterpolator, ZeroAreaFacesGiveNoNaN) {
