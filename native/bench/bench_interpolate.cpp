@@ -125,7 +125,8 @@ struct PairFigures {
   double linear[3] = {}, arap[3] = {}, unscaled[3] = {};
   // self-intersecting face pairs: the two ends, then both methods at t = 0.5 (-1: not countable)
   long long crossings_source = -1, crossings_target = -1, crossings_linear = -1, crossings_arap = -1;
-  double drift_position = 0;  // largest distance of ARAP's vertex centroid from the blend's, % of diagonal
+  double drift_position = 0;  // largest distance of ARAP's surface centroid from the blended one, % of diagonal
+  double linear_drift_position = 0;  // the same for the linear blend, for scale
   double drift_degrees = 0;   // largest turn of ARAP's frame against the blend's (Kabsch), degrees
   bool ends_exact = true;     // at(0) and at(1) are the inputs, bit for bit
   SolverFigures cholmod, ldlt;
@@ -172,15 +173,31 @@ SolverFigures medians(const SolverTimes& times) {
   return {times.used, median(times.precompute), median(times.factor), median(times.frame)};
 }
 
-// How far ARAP's frame at t has moved from the linear blend as a whole: its vertex centroid (the
-// interpolator keeps an area-weighted one on the blend, so this is small, not zero) and its best turn.
-void add_drift(const MatrixX3d& arap, const MatrixX3d& linear, PairFigures& f) {
-  const Eigen::RowVector3d ca = arap.colwise().mean(), cl = linear.colwise().mean();
+// The centroid of the surface (faces weighted by their area in V).
+Eigen::RowVector3d surface_centroid(const MatrixX3d& V, const MatrixX3i& F) {
+  Eigen::RowVector3d moment = Eigen::RowVector3d::Zero();
+  double area = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f) {
+    const double a = (V.row(F(f, 1)) - V.row(F(f, 0))).cross(V.row(F(f, 2)) - V.row(F(f, 0))).norm();
+    moment += a * (V.row(F(f, 0)) + V.row(F(f, 1)) + V.row(F(f, 2))) / 3.0;
+    area += a;
+  }
+  return moment / area;
+}
+
+// How far ARAP's frame at t has moved as a whole: its surface centroid from the blend of the two end
+// centroids, and its best turn (Kabsch) against the linear blend, which cannot turn the aligned inputs.
+// Neither is zero for a change of shape (the surface centroid moves as faces stretch unevenly, and
+// two different shapes have a best turn), so these are bounds on drift, not exact measures of it.
+void add_drift(const Pair& p, double t, const MatrixX3d& arap, const MatrixX3d& linear, PairFigures& f) {
+  const Eigen::RowVector3d wanted = (1 - t) * surface_centroid(p.source, p.F) + t * surface_centroid(p.target, p.F);
   const double diagonal = (linear.colwise().maxCoeff() - linear.colwise().minCoeff()).norm();
-  f.drift_position = std::max(f.drift_position, 100 * (ca - cl).norm() / diagonal);
-  const Eigen::Matrix3d R = kabsch(arap.rowwise() - ca, linear.rowwise() - cl);
-  const double degrees = Eigen::AngleAxisd(R).angle() * 180 / M_PI;
-  f.drift_degrees = std::max(f.drift_degrees, degrees);
+  f.drift_position = std::max(f.drift_position, 100 * (surface_centroid(arap, p.F) - wanted).norm() / diagonal);
+  f.linear_drift_position =
+      std::max(f.linear_drift_position, 100 * (surface_centroid(linear, p.F) - wanted).norm() / diagonal);
+  const Eigen::Matrix3d R =
+      kabsch(arap.rowwise() - arap.colwise().mean(), linear.rowwise() - linear.colwise().mean());
+  f.drift_degrees = std::max(f.drift_degrees, Eigen::AngleAxisd(R).angle() * 180 / M_PI);
 }
 
 PairFigures measure(const Options& options, const Pair& p) {
@@ -201,7 +218,7 @@ PairFigures measure(const Options& options, const Pair& p) {
     f.arap[k] = blended_volume_ratio(p, V, t);
     f.unscaled[k] = blended_volume_ratio(p, unscaled.at(t), t);
     f.linear[k] = blended_volume_ratio(p, linear, t);
-    add_drift(V, linear, f);
+    add_drift(p, t, V, linear, f);
     if (t == 0.5) {
       f.crossings_linear = crossings(linear, p.F);
       f.crossings_arap = crossings(V, p.F);
@@ -240,13 +257,15 @@ void print_header() {
   std::printf("vol = volume at t / ((1 - t) V0 + t V1), %% at t = .25/.5/.75 (100 = the blend of the end volumes):\n");
   std::printf("  linear, arap (the default: each closed piece scaled to the blended volume), arap unscaled\n");
   std::printf("  (keep_blended_volume = false); X = self-intersecting face pairs at t = 0/1 and, mid-way, of\n");
-  std::printf("  linear / arap; drift = ARAP's largest vertex-centroid offset from the blend's (%% of diagonal)\n");
-  std::printf("  and turn against it (degrees) over t = .25/.5/.75; ends = at(0), at(1) are the inputs exactly;\n");
+  std::printf("  linear / arap; drift = ARAP's largest offset of its surface centroid from the blend of the end\n");
+  std::printf("  centroids (%% of diagonal; the linear blend's own offset in brackets) and turn against the\n");
+  std::printf("  linear frame (degrees), largest over t = .25/.5/.75;\n");
+  std::printf("  ends = at(0), at(1) are the inputs exactly;\n");
   std::printf("  pre s = constructor (gradients, polar decompositions, propagation, assembly, factorization),\n");
   std::printf("  fac s = its analyse + factorize, ms = one at(t) (right-hand side, 3 solves, volume scale),\n");
   std::printf("  fps = 1 / ms; medians; CHOLMOD = supernodal LLT, LDLT = Eigen::SimplicialLDLT.\n\n");
-  std::printf("%-34s %6s %6s | %-17s | %-17s | %-17s | %-13s | %-13s | %-11s %4s | %-7s %6s %6s %6s %6s\n", "pair", "V",
-              "F", "linear vol %", "arap vol %", "unscaled vol %", "X t=0/1", "X .5 lin/arap", "drift %/deg", "ends",
+  std::printf("%-34s %6s %6s | %-17s | %-17s | %-17s | %-13s | %-13s | %-17s %4s | %-7s %6s %6s %6s %6s\n", "pair", "V",
+              "F", "linear vol %", "arap vol %", "unscaled vol %", "X t=0/1", "X .5 lin/arap", "drift % (lin) deg", "ends",
               "solver", "pre s", "fac s", "ms", "fps");
 }
 
@@ -258,12 +277,12 @@ void print_row(const Pair& p, const PairFigures& f) {
       char ends[16], middle[16];
       std::snprintf(ends, sizeof ends, "%lld/%lld", f.crossings_source, f.crossings_target);
       std::snprintf(middle, sizeof middle, "%lld/%lld", f.crossings_linear, f.crossings_arap);
-      std::printf("%-34s %6td %6td | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %-13s | %-13s | %5.2f %5.2f %4s |",
+      std::printf("%-34s %6td %6td | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %-13s | %-13s | %5.2f (%5.2f) %5.2f %4s |",
                   p.label.c_str(), p.source.rows(), p.F.rows(), 100 * f.linear[0], 100 * f.linear[1], 100 * f.linear[2],
                   100 * f.arap[0], 100 * f.arap[1], 100 * f.arap[2], 100 * f.unscaled[0], 100 * f.unscaled[1],
-                  100 * f.unscaled[2], ends, middle, f.drift_position, f.drift_degrees, f.ends_exact ? "yes" : "NO");
+                  100 * f.unscaled[2], ends, middle, f.drift_position, f.linear_drift_position, f.drift_degrees, f.ends_exact ? "yes" : "NO");
     } else {
-      std::printf("%-34s %6s %6s | %17s | %17s | %17s | %13s | %13s | %11s %4s |", "", "", "", "", "", "", "", "", "", "");
+      std::printf("%-34s %6s %6s | %17s | %17s | %17s | %13s | %13s | %17s %4s |", "", "", "", "", "", "", "", "", "", "");
     }
     std::printf(" %-7s %6.3f %6.3f %6.1f %6.1f\n", solver_name(s->used), s->precompute_s, s->factor_s, 1e3 * s->frame_s,
                 1 / s->frame_s);
