@@ -1,11 +1,12 @@
-"""api.interpolate: ends exact, a rigid turn stays rigid under 'arap' while 'linear' shrinks, bad input
-raises ValueError before any native work, cancel raises CancelledError."""
+"""api.interpolate: ends exact, a rigid turn stays rigid under 'arap' while 'linear' shrinks, a closed
+mesh's volume follows the blend of its end volumes (the native keep_blended_volume, on by default), bad
+input raises ValueError before any native work, cancel raises CancelledError."""
 
 import numpy as np
 import pytest
 
 from conftest import grid_disk, icosphere
-from meshmorph import api
+from meshmorph import _meshmorph, api
 
 
 def rotation_z(degrees):
@@ -44,6 +45,19 @@ def test_rotation_hint_takes_the_long_way_round():
     frame = api.interpolate(F, V, target, [0.5], rotation_hint=(0, 0, np.radians(270)))[0]
     diagonal = np.linalg.norm(V.max(0) - V.min(0))
     assert np.abs(frame - V @ rotation_z(135).T).max() < 1e-6 * diagonal
+
+
+def test_volume_follows_the_blend_of_the_end_volumes():
+    V, F = icosphere(3)
+    target = 2.0 * V  # the face-wise fit alone gives the sphere scaled by 1.5: (1.5 ** 3) / 4.5 = 75 %
+    volume = api.signed_volume(V, F)
+    frame = api.interpolate(F, V, target, [0.5])[0]
+    assert api.signed_volume(frame, F) == pytest.approx(4.5 * volume, rel=1e-9)
+    unscaled = _meshmorph.ArapInterpolator(F, V, target, keep_blended_volume=False).at(0.5)
+    assert api.signed_volume(unscaled, F) == pytest.approx(1.5 ** 3 * volume, rel=1e-6)
+    # The positional form api.interpolate uses with a hint still works, with the volume kept.
+    positional = _meshmorph.ArapInterpolator(F, V, target, np.zeros(3), None).at(0.5)
+    assert np.array_equal(positional, frame)
 
 
 def test_disk_gives_finite_frames():
