@@ -5,7 +5,7 @@
 FOLDER holds {linear,arap}_{0.00,0.25,0.50,0.75,1.00}.obj of one pair. The picture has the linear blend on
 top and ARAP below, t = 0, .25, .5, .75, 1 from left to right, every frame in the same orthographic camera
 at the same scale, so that a frame that shrinks or swells shows as such. AXIS is x, y, z, -x, -y or -z in
-the meshes' own coordinates: --view is the direction the camera looks along (by default the source's
+the meshes' own coordinates (--border X0 X1 Y0 Y1 renders a part at twice the resolution): --view is the direction the camera looks along (by default the source's
 thinnest extent, a side view of an animal), --up what points up in the picture (by default the axis of
 middle extent).
 """
@@ -83,6 +83,8 @@ def main(argv):
     parser.add_argument("--view", choices=["x", "y", "z", "-x", "-y", "-z"])
     parser.add_argument("--up", choices=["x", "y", "z", "-x", "-y", "-z"])
     parser.add_argument("--title", default=None)
+    parser.add_argument("--border", nargs=4, type=float, metavar=("X0", "X1", "Y0", "Y1"),
+                        help="render only this part of the picture (fractions, y up), at the same scale")
     args = parser.parse_args(argv)
 
     bpy.ops.wm.read_homefile(use_empty=True)
@@ -141,6 +143,11 @@ def main(argv):
     scene.render.film_transparent = False
     scene.world = bpy.data.worlds.new("world")
     scene.world.color = (1, 1, 1)
+    if args.border:  # a close look at one part without a camera of its own
+        scene.render.use_border = scene.render.use_crop_to_border = True
+        (scene.render.border_min_x, scene.render.border_max_x,
+         scene.render.border_min_y, scene.render.border_max_y) = args.border
+        scene.render.resolution_percentage = 200
     scene.render.filepath = str(Path(args.out).resolve())
     bpy.ops.render.render(write_still=True)
     print(f"render_inbetweens: wrote {args.out} (view {view}, up {up})")
