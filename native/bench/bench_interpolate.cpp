@@ -125,10 +125,10 @@ struct PairFigures {
   double linear[3] = {}, arap[3] = {}, unscaled[3] = {};
   // self-intersecting face pairs: the two ends, then both methods at t = 0.5 (-1: not countable)
   long long crossings_source = -1, crossings_target = -1, crossings_linear = -1, crossings_arap = -1;
-  double drift_position = 0;  // largest distance of ARAP's surface centroid from the blended one, % of diagonal
+  double drift_position = 0;         // largest distance of ARAP's surface centroid from the blended one, % of diagonal
   double linear_drift_position = 0;  // the same for the linear blend, for scale
-  double drift_degrees = 0;   // largest turn of ARAP's frame against the blend's (Kabsch), degrees
-  bool ends_exact = true;     // at(0) and at(1) are the inputs, bit for bit
+  double drift_degrees = 0;          // largest turn of ARAP's frame against the blend's (Kabsch), degrees
+  bool ends_exact = true;            // at(0) and at(1) are the inputs, bit for bit
   SolverFigures cholmod, ldlt;
   bool with_cholmod = false;  // the library was built with MESHMORPH_CHOLMOD
   bool finite = true;
@@ -195,8 +195,7 @@ void add_drift(const Pair& p, double t, const MatrixX3d& arap, const MatrixX3d& 
   f.drift_position = std::max(f.drift_position, 100 * (surface_centroid(arap, p.F) - wanted).norm() / diagonal);
   f.linear_drift_position =
       std::max(f.linear_drift_position, 100 * (surface_centroid(linear, p.F) - wanted).norm() / diagonal);
-  const Eigen::Matrix3d R =
-      kabsch(arap.rowwise() - arap.colwise().mean(), linear.rowwise() - linear.colwise().mean());
+  const Eigen::Matrix3d R = kabsch(arap.rowwise() - arap.colwise().mean(), linear.rowwise() - linear.colwise().mean());
   f.drift_degrees = std::max(f.drift_degrees, Eigen::AngleAxisd(R).angle() * 180 / M_PI);
 }
 
@@ -265,8 +264,8 @@ void print_header() {
   std::printf("  fac s = its analyse + factorize, ms = one at(t) (right-hand side, 3 solves, volume scale),\n");
   std::printf("  fps = 1 / ms; medians; CHOLMOD = supernodal LLT, LDLT = Eigen::SimplicialLDLT.\n\n");
   std::printf("%-34s %6s %6s | %-17s | %-17s | %-17s | %-13s | %-13s | %-17s %4s | %-7s %6s %6s %6s %6s\n", "pair", "V",
-              "F", "linear vol %", "arap vol %", "unscaled vol %", "X t=0/1", "X .5 lin/arap", "drift % (lin) deg", "ends",
-              "solver", "pre s", "fac s", "ms", "fps");
+              "F", "linear vol %", "arap vol %", "unscaled vol %", "X t=0/1", "X .5 lin/arap", "drift % (lin) deg",
+              "ends", "solver", "pre s", "fac s", "ms", "fps");
 }
 
 void print_row(const Pair& p, const PairFigures& f) {
@@ -277,12 +276,16 @@ void print_row(const Pair& p, const PairFigures& f) {
       char ends[16], middle[16];
       std::snprintf(ends, sizeof ends, "%lld/%lld", f.crossings_source, f.crossings_target);
       std::snprintf(middle, sizeof middle, "%lld/%lld", f.crossings_linear, f.crossings_arap);
-      std::printf("%-34s %6td %6td | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %-13s | %-13s | %5.2f (%5.2f) %5.2f %4s |",
-                  p.label.c_str(), p.source.rows(), p.F.rows(), 100 * f.linear[0], 100 * f.linear[1], 100 * f.linear[2],
-                  100 * f.arap[0], 100 * f.arap[1], 100 * f.arap[2], 100 * f.unscaled[0], 100 * f.unscaled[1],
-                  100 * f.unscaled[2], ends, middle, f.drift_position, f.linear_drift_position, f.drift_degrees, f.ends_exact ? "yes" : "NO");
+      std::printf(
+          "%-34s %6td %6td | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %5.1f %5.1f %5.1f | %-13s | %-13s | %5.2f (%5.2f) "
+          "%5.2f %4s |",
+          p.label.c_str(), p.source.rows(), p.F.rows(), 100 * f.linear[0], 100 * f.linear[1], 100 * f.linear[2],
+          100 * f.arap[0], 100 * f.arap[1], 100 * f.arap[2], 100 * f.unscaled[0], 100 * f.unscaled[1],
+          100 * f.unscaled[2], ends, middle, f.drift_position, f.linear_drift_position, f.drift_degrees,
+          f.ends_exact ? "yes" : "NO");
     } else {
-      std::printf("%-34s %6s %6s | %17s | %17s | %17s | %13s | %13s | %17s %4s |", "", "", "", "", "", "", "", "", "", "");
+      std::printf("%-34s %6s %6s | %17s | %17s | %17s | %13s | %13s | %17s %4s |", "", "", "", "", "", "", "", "", "",
+                  "");
     }
     std::printf(" %-7s %6.3f %6.3f %6.1f %6.1f\n", solver_name(s->used), s->precompute_s, s->factor_s, 1e3 * s->frame_s,
                 1 / s->frame_s);

@@ -226,6 +226,24 @@ TEST(ArapInterpolator, PiecesWithABoundaryAreLeftAsSolved) {
   for (double t : {0.25, 0.5, 0.75}) EXPECT_EQ(a.at(t), b.at(t)) << "t = " << t;
 }
 
+TEST(ArapInterpolator, AClosedPieceBesideAnOpenOneGetsItsVolumeAndTheOpenOneIsLeft) {
+  TriangleMesh disk = test::disk_grid(8);
+  disk.V.col(0).array() += 4.0;
+  const TriangleMesh m = test::concatenate(test::icosphere(2), disk);
+  const Eigen::Index sphere_vertices = test::icosphere(2).V.rows();
+  MatrixX3d target = m.V;
+  target.topRows(sphere_vertices) *= 2.0;
+  target.bottomRows(m.V.rows() - sphere_vertices).col(2) += disk.V.col(1).array().square().matrix();
+  ArapInterpolationOptions unscaled_options;
+  unscaled_options.keep_blended_volume = false;
+  const ArapInterpolator arap(m.F, m.V, target), unscaled(m.F, m.V, target, unscaled_options);
+  const MatrixX3i sphere_faces = m.F.topRows(test::icosphere(2).F.rows());
+  const double v0 = signed_volume(m.V, sphere_faces);
+  const MatrixX3d V = arap.at(0.5), W = unscaled.at(0.5);
+  EXPECT_NEAR(signed_volume(V, sphere_faces) / (4.5 * v0), 1.0, 1e-9);
+  EXPECT_EQ(V.bottomRows(m.V.rows() - sphere_vertices), W.bottomRows(m.V.rows() - sphere_vertices));
+}
+
 TEST(ArapInterpolator, RealMeshStretchedAndTurnedKeepsTheBlendedVolume) {
   // The cow stretched along its length, flattened across it and turned: a change of shape the fit
   // does not follow in volume, while the default lands on the blend and keeps its position.
@@ -242,7 +260,8 @@ TEST(ArapInterpolator, RealMeshStretchedAndTurnedKeepsTheBlendedVolume) {
   const double wanted = 0.5 * (v0 + v1);
   EXPECT_NEAR(signed_volume(V, m.F) / wanted, 1.0, 1e-9);
   EXPECT_GT(std::abs(signed_volume(W, m.F) / wanted - 1), 1e-3);  // there was something to correct
-  const Eigen::RowVector3d c = 0.5 * (weighted_centroid(m.V, m.F, m.V, target) + weighted_centroid(target, m.F, m.V, target));
+  const Eigen::RowVector3d c =
+      0.5 * (weighted_centroid(m.V, m.F, m.V, target) + weighted_centroid(target, m.F, m.V, target));
   EXPECT_LT((weighted_centroid(V, m.F, m.V, target) - c).norm(), 1e-9 * diagonal(m.V));
   EXPECT_EQ(arap.at(0.0), m.V);
   EXPECT_EQ(arap.at(1.0), target);

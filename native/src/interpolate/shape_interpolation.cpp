@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "detail/parallel_for.h"
 #include "closed_pieces.h"
+#include "detail/parallel_for.h"
 #include "detail/union_find.h"
 #include "face_rotations.h"
 #include "meshmorph/error.h"
@@ -47,7 +47,7 @@ struct Precomputed {
   double factorization_seconds = 0;
   std::unique_ptr<detail::SpdSolver> solver;
   bool keep_blended_volume = true;
-  detail::ClosedPieces closed;                  // the pieces whose volume is blended
+  detail::ClosedPieces closed;                   // the pieces whose volume is blended
   std::vector<double> six_volume0, six_volume1;  // per closed piece, at the two ends
 };
 
