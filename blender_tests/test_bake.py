@@ -391,6 +391,7 @@ def test_baked_file_plays_and_renders_without_the_add_on():
 
 def test_stage_previews_show_each_stage_with_the_pairs():
     cow, triceratops = cow_and_triceratops()
+    bpy.context.scene.meshmorph.method = "THESIS"
     inputs = fingerprint(cow), fingerprint(triceratops)
     assert bpy.ops.meshmorph.stage_previews() == {"FINISHED"}
     collection = bpy.data.collections["meshmorph stages: cow to triceratops"]
@@ -430,11 +431,36 @@ def test_stage_previews_show_each_stage_with_the_pairs():
     assert counts() == before and len(bpy.data.collections) == 1
 
 
+def test_stage_previews_of_the_common_method_show_its_triangulation_in_both_domains():
+    cow, triceratops = cow_and_triceratops()
+    bpy.context.scene.meshmorph.method = "COMMON"
+    inputs = fingerprint(cow), fingerprint(triceratops)
+    assert bpy.ops.meshmorph.stage_previews() == {"FINISHED"}
+    collection = bpy.data.collections["meshmorph stages: cow to triceratops"]
+    names = sorted(obj.name for obj in collection.objects if not obj.name.endswith(" pairs"))
+    assert names == sorted(f"{n} {s}" for n in ("cow", "triceratops") for s in ("simplified", "map", "triangulation")), names
+    # One triangulation T in two domains: the same faces, both on the unit sphere.
+    on_cow, on_triceratops = (collection.objects[f"{n} triangulation"].data for n in ("cow", "triceratops"))
+    assert len(on_cow.vertices) == len(on_triceratops.vertices) > len(PAIRS)
+    assert [tuple(p.vertices) for p in on_cow.polygons] == [tuple(p.vertices) for p in on_triceratops.polygons]
+    for data in (on_cow, on_triceratops):
+        assert np.allclose(np.linalg.norm(coordinates(data), axis=1), 1.0, atol=1e-5)  # float32 in Blender
+    # The landmarks are exact: every pair's marker centre is a vertex of T in each domain.
+    for name, data in (("cow", on_cow), ("triceratops", on_triceratops)):
+        centres = coordinates(collection.objects[f"{name} triangulation pairs"].data).reshape(-1, 6, 3).mean(axis=1)
+        assert len(centres) == len(PAIRS)
+        nearest = np.linalg.norm(coordinates(data)[None] - centres[:, None], axis=2).min(axis=1)
+        assert nearest.max() < 1e-5, (name, nearest)
+    assert (fingerprint(cow), fingerprint(triceratops)) == inputs
+    assert not results()
+
+
 def test_disk_inputs_bake_and_preview_without_simplified_stages():
     mushroom, other = load("mushroom"), load("mushroom")
     other.name = "mushroom turned"
     other.rotation_euler = (0.0, 0.0, 0.7)
     set_up(mushroom, other, [(0, 5, "rim"), (40, 40, "cap")])
+    bpy.context.scene.meshmorph.method = "THESIS"  # the aligned maps below are the thesis method's stage
     obj, _, result = bake.bake(bpy.context)
     assert result["report"]["domain"] == "disk" and len(obj.data.vertices) == result["report"]["metamesh"]["vertices"]
     assert bpy.ops.meshmorph.stage_previews() == {"FINISHED"}

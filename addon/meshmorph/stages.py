@@ -1,5 +1,6 @@
 """Stage previews (thesis §VI.4, Figure VI.21): for each input its simplified mesh, its sphere or disk
-map, and the map after the feature pairs are aligned, side by side with the pairs marked.
+map, and then, by the bake's method, the map after the feature pairs are aligned (thesis) or the common
+triangulation in that input's domain (common), side by side with the pairs marked.
 
 The stages are the morph's own (api.morph(..., stages=True)). Everything made here has role "PREVIEW"
 and lives in one collection per source and target, replaced on each run.
@@ -31,16 +32,16 @@ def cancelled_message(job):
 
 
 def compute_stages(job, progress=None):
-    """{'source_simplified', 'source_map', 'source_aligned', 'target_...'}; each {'vertices', 'faces'}
-    (simplified also 'original_index'); *_simplified absent for disk inputs. map and aligned use the
-    input's vertex indexing. They are the stages of the thesis method's morph (api.morph(..., stages=True,
-    method="thesis")), whatever the bake's method: the common method's own stage, its triangulation in
-    both domains, has no input vertices to mark the pairs on (it is in the CLI's --stages). Touches no
-    Blender data, so it may run on the worker; progress(fraction, stage) returning False cancels."""
+    """{'source_simplified', 'source_map', 'target_...', and 'source_aligned', 'target_aligned' (thesis) or
+    'common_source_domain', 'common_target_domain' (common)}; each {'vertices', 'faces'} (simplified also
+    'original_index'); *_simplified absent for disk inputs. map and aligned use the input's vertex
+    indexing. They are the stages of the morph by the bake's method (job.method). Touches no Blender
+    data, so it may run on the worker; progress(fraction, stage) returning False cancels."""
     api = bake._load_api()
     try:
         stages = api.morph(job.source_vertices, job.source_faces, job.target_vertices, job.target_faces, job.pairs,
-                           stages=True, progress=progress, repair=job.repair, method="thesis")["stages"]
+                           stages=True, progress=progress, repair=job.repair, method=job.method,
+                           tolerance_percent=job.tolerance_percent)["stages"]
     except api.CancelledError as error:
         raise bake.BakeCancelled(cancelled_message(job)) from error
     except (api.Error, ValueError) as error:
@@ -103,20 +104,28 @@ def build_previews(context, job, stages):
     collection = bpy.data.collections.new(name)
     context.scene.collection.children.link(collection)
 
-    # Beside the inputs, one row per input: simplified, map, aligned map.
+    # Beside the inputs, one row per input: simplified, map, then the aligned map (thesis) or the common
+    # triangulation in that input's domain (common; its landmarks sit where the pairs are on the map).
     right = max(max((obj.matrix_world @ Vector(corner)).x for corner in obj.bound_box)
                 for obj in (source, target))
     inputs = {"source": job.source_vertices, "target": job.target_vertices}
     for row, (side, obj, column) in enumerate((("source", source, 0), ("target", target, 1))):
         features = np.array([pair[column] for pair in job.pairs])
-        for k, stage in enumerate(("simplified", "map", "aligned")):
-            data = stages.get(f"{side}_{stage}")
+        for k, stage in enumerate(("simplified", "map", "aligned", "triangulation")):
+            data = stages.get(f"common_{side}_domain" if stage == "triangulation" else f"{side}_{stage}")
             if data is None:
                 continue
             vertices = np.asarray(data["vertices"], dtype=np.float64)
             # The input vertex of each stage vertex: on the simplified mesh, and on the maps of a repaired input.
             where = {int(i): n for n, i in enumerate(data["original_index"])} if "original_index" in data else None
-            if stage == "simplified":
+            if stage == "triangulation":
+                # T has no input vertices; its landmark vertices are at the pairs' points of the map.
+                on_map = stages[f"{side}_map"]
+                map_where = ({int(i): n for n, i in enumerate(on_map["original_index"])}
+                             if "original_index" in on_map else None)
+                map_vertices = np.asarray(on_map["vertices"], dtype=np.float64)
+                marked = map_vertices[features if map_where is None else [map_where[i] for i in features if i in map_where]]
+            elif stage == "simplified":
                 # Its vertices sit at input positions, so the pairs are marked where they are on the input
                 # (the library's simplification need not keep the pair vertices).
                 fit = _fitting(vertices)
@@ -130,6 +139,8 @@ def build_previews(context, job, stages):
                                MARKER_COLOR, source, target)
             markers.parent = preview
             markers.location = (0.0, 0.0, 0.0)
+            if stage == "triangulation":
+                continue  # no vertex of T is an input vertex: the markers show the pairs
             group = preview.vertex_groups.new(name="meshmorph pairs")
             if where is not None:
                 group.add([where[i] for i in features if i in where], 1.0, "REPLACE")
