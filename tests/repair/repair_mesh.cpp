@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <set>
 
+#include "meshmorph/error.h"
 #include "meshmorph/interpolate/signed_volume.h"
 #include "meshmorph/validate/validate_mesh.h"
 #include "support/mesh_factory.h"
@@ -74,6 +75,20 @@ TEST(RepairMesh, ACleanMeshComesBackIdentical) {
   EXPECT_EQ(out.V, m.V);
   EXPECT_EQ(out.F, m.F);
   expect_index_maps(m, out);
+}
+
+TEST(RepairMesh, KeepGoingIsAskedBetweenTheStepsAndStops) {
+  // The repair of a large input takes seconds; a cancel must not wait for all of it.
+  const TriangleMesh m = test::icosphere(3);
+  RepairOptions options;
+  int asked = 0;
+  options.keep_going = [&asked] { return ++asked < 3; };
+  EXPECT_THROW(repair_mesh(m.V, m.F, options), CancelledError);
+  EXPECT_EQ(asked, 3);  // stopped at the third question, not run to the end
+  options.keep_going = [&asked] { return ++asked > 0; };
+  asked = 0;
+  EXPECT_NO_THROW(repair_mesh(m.V, m.F, options));
+  EXPECT_GE(asked, 6);  // between each of the steps
 }
 
 TEST(RepairMesh, RealMeshesThatNeedNothingComeBackIdentical) {

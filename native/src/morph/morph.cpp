@@ -81,7 +81,9 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                   const std::vector<FeaturePair>& pairs, const MorphOptions& options) {
   if (options.repair.any()) {  // input preparation: repaired inputs are morphed with the repairs off
     if (options.progress && !options.progress(0.0, "repair")) throw CancelledError("the morph was cancelled");
-    const RepairedInputs repaired = repair_inputs(Vs, Fs, Vt, Ft, pairs, options.repair);
+    RepairOptions repair = options.repair;
+    if (options.progress) repair.keep_going = [&options] { return options.progress(0.0, "repair"); };
+    const RepairedInputs repaired = repair_inputs(Vs, Fs, Vt, Ft, pairs, repair);
     if (repaired.changed) {
       MorphOptions unrepaired = options;
       unrepaired.repair = parse_repair_level("none");

@@ -114,13 +114,23 @@ RepairedMesh repair_mesh(const VerticesRef& V, const FacesRef& F, const RepairOp
     report.isolated_vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 0));
   }
 
+  const auto check_cancel = [&options] {
+    if (options.keep_going && !options.keep_going()) throw CancelledError("the morph was cancelled");
+  };
   if (options.weld) repair::weld_seams(mesh, report);
+  check_cancel();
   if (options.collapse_degenerate) repair::collapse_degenerate_faces(mesh, options.needle_ratio, report);
+  check_cancel();
   if (options.split_non_manifold) repair::split_non_manifold_vertices(mesh, report);
+  check_cancel();
   repair::keep_largest_component(mesh, options.largest_component, report);
+  check_cancel();
   if (options.orient) repair::orient_consistently(mesh, report);
+  check_cancel();
   if (options.fill_holes != HoleFilling::kNone) repair::fill_holes(mesh, options.fill_holes, options.fair, report);
+  check_cancel();
   if (options.orient) repair::orient_outward(mesh, report);
+  check_cancel();
 
   // Only the vertices faces use remain, in their order.
   std::vector<int> new_index(mesh.V.size(), -1);

@@ -4,6 +4,7 @@
 // an index map both ways so that feature pairs picked on the input still point at the same places.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct RepairOptions {
   // Faces are made consistently oriented per piece, and closed pieces turned outward (positive
   // signed volume).
   bool orient = true;
+  // Asked between the steps (each is linear or near it in the mesh's size); returning false cancels
+  // (CancelledError).
+  std::function<bool()> keep_going;
 
   bool any() const;
 };
