@@ -1,8 +1,9 @@
 // Cancellation of a large morph (issue 12): two ~46,000-vertex meshes (cow and triceratops, 1-to-4
-// subdivided twice; the demo's pairs keep their indices) morphed while another thread asks the
-// progress callback to stop at a random moment of a chosen stage. The morph must end with
-// CancelledError within 0.5 s of the request, whatever the stage. A long test (label "long"): one
-// full morph first to learn how long each stage takes, then 20 cancelled ones.
+// subdivided twice; the demo's pairs keep their indices; or other files, see inputs()) morphed while
+// another thread asks the progress callback to stop at a random moment of a chosen stage. The morph
+// must end with CancelledError within 0.5 s of the request, whatever the stage, by either method. A
+// long test (label "long"): one full morph first to learn how long each stage takes, then 20 cancelled
+// ones.
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include <unordered_map>
 
 #include "meshmorph/error.h"
+#include "meshmorph/io/read_mesh.h"
 #include "meshmorph/io/read_pairs.h"
 #include "meshmorph/morph/morph.h"
 #include "support/mesh_factory.h"
@@ -84,21 +86,39 @@ struct Canceller {
   }
 };
 
-TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
-  const TriangleMesh source = large("cow"), target = large("triceratops");
-  const std::vector<FeaturePair> pairs =
-      read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/cow_triceratops.json");
-  std::printf("source %lld, target %lld vertices\n", static_cast<long long>(source.V.rows()),
-              static_cast<long long>(target.V.rows()));
+// The inputs: cow and triceratops subdivided, or MESHMORPH_CANCEL_SOURCE, _TARGET and _PAIRS (mesh files
+// and a pairs file, e.g. the 150,000-vertex man and armadillo that meshmorph_bench_morph writes).
+struct Inputs {
+  TriangleMesh source, target;
+  std::vector<FeaturePair> pairs;
+};
 
-  // One full morph: how long each stage takes, so that the moments below fall inside the stages.
-  const std::vector<std::string> stages = {"parameterize", "align", "metamesh", "measure"};
+Inputs inputs() {
+  const char* source = std::getenv("MESHMORPH_CANCEL_SOURCE");
+  const char* target = std::getenv("MESHMORPH_CANCEL_TARGET");
+  const char* pairs = std::getenv("MESHMORPH_CANCEL_PAIRS");
+  if (source && target && pairs) {
+    return {read_mesh(source).mesh, read_mesh(target).mesh, read_pairs(pairs)};
+  }
+  return {large("cow"), large("triceratops"),
+          read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/cow_triceratops.json")};
+}
+
+// One full morph first to learn how long each stage takes, so that the moments fall inside the stages;
+// then 20 morphs cancelled at random moments, the stages in turn.
+void cancel_at_twenty_moments(MorphMethod method, const std::vector<std::string>& stages) {
+  const Inputs in = inputs();
+  const TriangleMesh& source = in.source;
+  const TriangleMesh& target = in.target;
+  const std::vector<FeaturePair>& pairs = in.pairs;
+  std::printf("%s method: source %lld, target %lld vertices\n", to_string(method),
+              static_cast<long long>(source.V.rows()), static_cast<long long>(target.V.rows()));
   std::map<std::string, double> seconds;
   {
     const auto start = Clock::now();
-    MorphOptions thesis;
-    thesis.method = MorphMethod::kThesis;  // the common method's stages are cancelled by its own code
-    const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs, thesis);
+    MorphOptions options;
+    options.method = method;
+    const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs, options);
     for (const auto& s : stages) seconds[s] = full.report["seconds"][s].get<double>();
     std::printf("full morph %.1f s:", std::chrono::duration<double>(Clock::now() - start).count());
     for (const auto& s : stages) std::printf(" %s %.2f s", s.c_str(), seconds[s]);
@@ -115,7 +135,7 @@ TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
     for (int attempt = 0;; ++attempt, delay *= 0.5) {
       Canceller canceller;
       MorphOptions options;
-      options.method = MorphMethod::kThesis;
+      options.method = method;
       options.progress = [&](double f, const std::string& s) { return canceller(f, s); };
       Clock::time_point asked = Clock::now();
       std::string asked_in;
@@ -155,6 +175,15 @@ TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
     }
   }
   for (const auto& [stage, latency] : worst) std::printf("worst latency in %s: %.3f s\n", stage.c_str(), latency);
+}
+
+TEST(CancelMorph, StopsWithinHalfASecondInEveryStage) {
+  cancel_at_twenty_moments(MorphMethod::kThesis, {"parameterize", "align", "metamesh", "measure"});
+}
+
+TEST(CancelMorph, CommonMethodStopsWithinHalfASecondInEveryStage) {
+  // The default method: its correspondence phases poll the callback from their own loops.
+  cancel_at_twenty_moments(MorphMethod::kCommon, {"parameterize", "correspond", "measure"});
 }
 
 }  // namespace
