@@ -1,8 +1,9 @@
 """Cancelling api.morph through its progress callback (issue 12): a morph of two large meshes is asked
 to stop at random moments; it must raise CancelledError within 0.5 s of the request, in every stage.
 By default the meshes are cow and triceratops as they are and 6 moments; MESHMORPH_LONG_TESTS=1 takes
-them 1-to-4 subdivided twice (~46,000 vertices each) and 20 moments. (Subdivided once or three times
-they are refused today: the sphere map's simplification makes a degenerate face on them.)"""
+them 1-to-4 subdivided twice (~46,000 vertices each) and 20 moments; MESHMORPH_CANCEL_SOURCE, _TARGET and
+_PAIRS give other inputs (the 150,000-vertex man and armadillo that meshmorph_bench_morph writes). Both
+methods, the default (common) and the thesis's."""
 
 import json
 import os
@@ -12,6 +13,7 @@ import threading
 import time
 
 import numpy as np
+import pytest
 
 from meshmorph import api
 
@@ -41,13 +43,23 @@ def large(data_dir, name, levels):
     return V, F
 
 
-def test_cancel_returns_within_half_a_second_in_every_stage(data_dir):
+def inputs(data_dir, levels):
+    """(Vs, Fs, Vt, Ft, pairs): the environment's files, or cow and triceratops subdivided `levels` times."""
+    files = [os.environ.get(f"MESHMORPH_CANCEL_{k}") for k in ("SOURCE", "TARGET", "PAIRS")]
+    if all(files):
+        source, target = api.read_mesh(files[0]), api.read_mesh(files[1])
+        pairs = json.loads(pathlib.Path(files[2]).read_text())["pairs"]
+        return source.vertices, source.faces, target.vertices, target.faces, pairs
+    return (*large(data_dir, "cow", levels), *large(data_dir, "triceratops", levels), PAIRS)
+
+
+@pytest.mark.parametrize("method", ["common", "thesis"])
+def test_cancel_returns_within_half_a_second_in_every_stage(data_dir, method):
     levels, trials = (2, 20) if LONG else (0, 6)
-    Vs, Fs = large(data_dir, "cow", levels)
-    Vt, Ft = large(data_dir, "triceratops", levels)
+    Vs, Fs, Vt, Ft, pairs = inputs(data_dir, levels)
     assert api.info(Vs, Fs)["topology"] == "sphere"
     start = time.monotonic()
-    full = api.morph(Vs, Fs, Vt, Ft, PAIRS, method="thesis")
+    full = api.morph(Vs, Fs, Vt, Ft, pairs, method=method)
     total = time.monotonic() - start
     seconds = full["report"]["seconds"]
 
@@ -69,7 +81,7 @@ def test_cancel_returns_within_half_a_second_in_every_stage(data_dir):
         timer = threading.Timer(moment, ask)
         timer.start()
         try:
-            api.morph(Vs, Fs, Vt, Ft, PAIRS, progress=progress, method="thesis")
+            api.morph(Vs, Fs, Vt, Ft, pairs, progress=progress, method=method)
             ended = "finished"
         except api.CancelledError:
             ended = "cancelled"
@@ -83,6 +95,6 @@ def test_cancel_returns_within_half_a_second_in_every_stage(data_dir):
         assert ended == "cancelled" or latency < 0.5, (trial, moment, state)
         worst[state["asked_in"]] = max(worst.get(state["asked_in"], 0.0), latency)
         assert latency < 0.5, (trial, state["asked_in"], latency)
-    print(f"\n{len(Vs)} + {len(Vt)} vertices, full morph {total:.1f} s {seconds}; worst latency per stage:",
+    print(f"\n{method}: {len(Vs)} + {len(Vt)} vertices, full morph {total:.1f} s {seconds}; worst latency per stage:",
           {k: round(v, 3) for k, v in worst.items()})
     assert worst, "no cancel was asked"
