@@ -148,25 +148,28 @@ int conform_to_cage(CommonMesh& T, const std::vector<Landmark>& landmarks, const
 bool carry_by_cage(CommonMesh& T, std::vector<Landmark>& landmarks, bool& conformed, PhaseReport& report) {
   const auto cage = landmark_cage(T, landmarks);
   if (!cage) return false;
-  const auto motion = [&] {
-    std::vector<Vec3> out(T.b.size());
-    for (int i = 0; i < T.vertices(); ++i) out[i] = (*cage)(T.b[i]);
-    for (std::size_t k = 0; k < landmarks.size(); ++k) out[landmarks[k].vertex] = landmarks[k].goal;
+  const auto moved = [&](const CommonMesh& mesh) {
+    CommonMesh out = mesh;
+    for (int i = 0; i < mesh.vertices(); ++i) out.b[i] = (*cage)(mesh.b[i]);
+    for (std::size_t k = 0; k < landmarks.size(); ++k) out.b[landmarks[k].vertex] = landmarks[k].goal;
     return out;
   };
-  CommonMesh candidate = T;
-  candidate.b = motion();
+  CommonMesh candidate = moved(T);
+  int splits = 0;
   if (!all_positive(candidate, candidate.b)) {
     if (conformed) return false;  // once per phase: the landmarks have moved since
     conformed = true;
-    report.edge_splits += conform_to_cage(T, landmarks, *cage);
-    candidate = T;
-    candidate.b = motion();
+    // On a copy: where the motion still folds, the increments go on from T as it was (the splits
+    // along the arcs would only crowd them).
+    CommonMesh refined = T;
+    splits = conform_to_cage(refined, landmarks, *cage);
+    candidate = moved(refined);
     if (!all_positive(candidate, candidate.b)) return false;
   }
-  T.b = std::move(candidate.b);
+  T = std::move(candidate);
   for (Landmark& l : landmarks) l.fixed = true;
   ++report.iterations;
+  report.edge_splits += splits;
   report.carried_by_cage = true;
   return true;
 }
