@@ -11,7 +11,7 @@ Run inside Blender (Workbench, works headless):
 With a pairs file the sheet has two rows (source on top, target below); pair k is drawn on both meshes as a
 sphere of the same colour with the number k beside it, so a swapped or misplaced pick shows as a number in
 different places on the two rows. The legend (number, colour, name, vertex indices) is printed to stdout.
-Views, left to right: +X, -X, +Y, -Y, +Z, -Z (the camera looks from that side of the mesh along the axis,
+Views, left to right: +X, -X, +Y, -Y, +Z, -Z (or those given by --views +Y,-Y) (the camera looks from that side of the mesh along the axis,
 in the mesh's own coordinates). Markers on the far side of a view are hidden by the mesh; each landmark
 is visible in at least one view of a closed surface.
 """
@@ -30,8 +30,9 @@ PALETTE = [
     (0.05, 0.80, 0.85), (1.00, 0.50, 0.00), (0.50, 0.25, 0.05), (0.55, 0.55, 0.55), (0.00, 0.00, 0.40),
     (0.60, 1.00, 0.30), (1.00, 0.60, 0.75), (0.40, 0.00, 0.00), (0.00, 0.40, 0.20), (0.70, 0.70, 1.00),
 ]
-VIEWS = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
-TILE = 420
+VIEW_NAMES = {"+X": (1, 0, 0), "-X": (-1, 0, 0), "+Y": (0, 1, 0), "-Y": (0, -1, 0), "+Z": (0, 0, 1), "-Z": (0, 0, -1)}
+VIEWS = list(VIEW_NAMES.values())
+TILE = int(os.environ.get("LANDMARK_SHEET_TILE", "420"))  # pixels per view
 
 
 def read_mesh(path):
@@ -151,6 +152,8 @@ def save(rows, out):
 def main(argv):
     args = argv[argv.index("--") + 1:] if "--" in argv else []
     out = args[args.index("--out") + 1]
+    if "--views" in args:  # a subset, e.g. --views +Y,-Y (bigger pictures with LANDMARK_SHEET_TILE=800)
+        VIEWS[:] = [VIEW_NAMES[v] for v in args[args.index("--views") + 1].split(",")]
     sets = []  # (mesh path, indices, names)
     if "--mesh" in args:
         idx = [int(x) for x in args[args.index("--indices") + 1].split(",")]
