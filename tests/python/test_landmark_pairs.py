@@ -1,8 +1,9 @@
 """Issue 11's robustness bed: every examples/pairs/*.json morphs with the common method, fold-free, landmarks exact.
 
-Runs the CLI (MESHMORPH_CLI, default build/native/meshmorph) on the real meshes. Sets that fail today are listed
-in KNOWN_FAILING with the message they gave; they are reported (xfail, strict: one that starts passing fails the
-test, so the list is kept honest).
+Runs the CLI (MESHMORPH_CLI, default build/native/meshmorph) on the real meshes; all eleven sets take about a
+minute on two shared cores. Sets that fail today are listed in KNOWN_FAILING with the message they gave: they still
+run, are reported as xfail with that message, and are strict (one that starts passing fails the test, so the
+list is kept honest).
 """
 
 import json
@@ -16,19 +17,32 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 CLI = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
 PAIRS = sorted((ROOT / "examples" / "pairs").glob("*.json"))
 
-# name -> the one-line message seen on 2026-12-16 (library of /work/main at 0d28412)
-KNOWN_FAILING = {}
+# name -> the one-line message seen on 2026-12-16 (the CLI of main at 0d28412)
+# Both have the dino as target; the same sets with the dino as source succeed (dino -> camel, dino -> armadillo).
+KNOWN_FAILING = {
+    "armadillo_dino": "the feature pairs ... could not be brought together without folding the map "
+                      "(278 steps, 1646 edge splits)",
+    "camel_dino": "the feature pairs ... could not be brought together without folding the map "
+                  "(280 steps, 1858 edge splits)",
+}
 
 
-@pytest.mark.parametrize("pairs_file", PAIRS, ids=[p.stem for p in PAIRS])
+def _param(path):
+    if path.stem in KNOWN_FAILING:
+        return pytest.param(path, id=path.stem, marks=pytest.mark.xfail(
+            strict=True, reason=f"known failing (2026-12-16): {KNOWN_FAILING[path.stem]}"))
+    return pytest.param(path, id=path.stem)
+
+
+@pytest.mark.parametrize("pairs_file", [_param(p) for p in PAIRS])
 def test_common_morph_is_fold_free_and_landmark_exact(pairs_file, data_dir, tmp_path):
-    if pairs_file.stem in KNOWN_FAILING:
-        pytest.xfail(f"known failing: {KNOWN_FAILING[pairs_file.stem]}")
     spec = json.loads(pairs_file.read_text())
     assert 7 <= len(spec["pairs"]) <= 25
     p = subprocess.run([CLI, "morph", str(data_dir / spec["source"]), str(data_dir / spec["target"]), "--pairs",
                         str(pairs_file), "--out", str(tmp_path), "--method", "common"],
                        capture_output=True, text=True, timeout=600)
+    if p.returncode != 0:
+        print(f"{pairs_file.stem}: {p.stderr.strip()}")
     assert p.returncode == 0, p.stderr.strip()
     r = json.loads((tmp_path / "report.json").read_text())
     c = r["correspondence"]
