@@ -16,6 +16,7 @@ import argparse
 import glob
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -27,6 +28,13 @@ def run(cmd):
     t = time.monotonic()
     p = subprocess.run(cmd, capture_output=True, text=True)
     return p, time.monotonic() - t
+
+
+def short(message):
+    """The table's form of a failure: the list of all pair names and the closing advice left out."""
+    m = message.replace("meshmorph: ", "")
+    m = re.sub(r"the feature pairs ('[^']*'(, )?)+ could not", "the feature pairs (all) could not", m)
+    return re.sub(r" \((\d+% of the way); is their order.*$", r" (\1)", m)
 
 
 def one_line(p):
@@ -88,8 +96,8 @@ def main():
     files = args.pairs or sorted(glob.glob(os.path.join(ROOT, "examples/pairs/*.json")))
     print(f"load at start: {os.getloadavg()[0]:.2f}", file=sys.stderr)
     rows = []
-    print("| pair | pairs | common | s | N_mm | /(N_s+N_t) | fold-free | lm err | H0 % | mean0 % | against0 "
-          "| H1 % | mean1 % | against1 | thesis | thesis s |")
+    print("| pair | pairs | common | s | N_mm | N_mm / (N_s+N_t) | fold-free | landmark error | H t=0 % | mean t=0 % "
+          "| against t=0 | H t=1 % | mean t=1 % | against t=1 | thesis | thesis s |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in files:
         row = bench_pair(path, args)
@@ -101,8 +109,8 @@ def main():
             cells = ["ok", f'{c["seconds"]:.1f}', f'{c["vertices"]:,}', f'{c["ratio"]:.2f}',
                      "yes" if c["fold_free"] else "NO", f'{c["landmark_error"]:.3g}', h0, m0, a0, h1, m1, a1]
         else:
-            cells = [f'fails: {c["message"]}', f'{c["seconds"]:.1f}'] + ["-"] * 10
-        cells += ["ok" if t["ok"] else f'fails: {t["message"]}', f'{t["seconds"]:.1f}']
+            cells = [f'**fails**: {short(c["message"])}', f'{c["seconds"]:.1f}'] + ["-"] * 10
+        cells += ["ok" if t["ok"] else f'fails: {short(t["message"])}', f'{t["seconds"]:.1f}']
         print(f'| {row["pair"]} | {row["landmarks"]} | ' + " | ".join(cells) + " |", flush=True)
     print(f"load at end: {os.getloadavg()[0]:.2f}", file=sys.stderr)
     if args.json:
