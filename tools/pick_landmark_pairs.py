@@ -69,11 +69,13 @@ def tips(path, k):
 
 
 # Per mesh: up and forward in its own coordinates, the kind, and tip indices by role (unordered left/right).
+# The bull charges with its head turned and lowered: its muzzle and poll (the vertex nearest the midpoint of the
+# horn tips) are given, the rules put them on the neck and the shoulder hump.
 # per mesh: up, forward (mesh axes), and FPS tip indices by role (unordered where left/right)
 C={
  'cow': dict(up=(0,1,0), fw=(1,0,0), kind='quad', feet=[911,2265,779,2133], snout=1156, tail=2352),
  'triceratops': dict(up=(0,1,0), fw=(1,0,0), kind='quad', snout_below=0.1, feet=[1580,884,1720,1028], snout=None, tail=2149, horns=[411,2320]),
- 'bull': dict(up=(0,1,0), fw=(-1,0,0), kind='quad', frame_from_feet=[37,1,201,114], snout_above=0.0, feet=[37,201,1,114], snout=None, tail=6193, horns=[5926,5929]),
+ 'bull': dict(up=(0,1,0), fw=(-1,0,0), kind='quad', frame_from_feet=[37,1,201,114], snout_above=0.0, feet=[37,201,1,114], snout=3541, head_top=5367, tail=6193, horns=[5926,5929]),
  'bear': dict(up=(0,1,0), fw=(0,0,1), kind='biped', feet=[4116,9726], hands=[8409,4292], snout=794, tail=13749, horns=[8768,7906]),
  'camel': dict(up=(0,1,0), fw=(0,0,1), kind='quad', feet=[8801,9212,9008,9494], snout=None, tail=512),
  'dino': dict(up=(0,0,1), fw=(0,-1,0), kind='biped', feet=[3359,3684], hands=[3612,3619], snout=None, tail=1776),
@@ -138,7 +140,7 @@ def landmarks(m, fwsign=None):
             head=(U>U.max()-0.25)&(abs(L)<0.1); sn=int(np.where(head)[0][Fw[head].argmax()])
     out['snout / nose tip']=sn
     near=(np.linalg.norm(P-P[sn],axis=1)<0.3)&(abs(L)<0.02)
-    out['top of the head']=int(np.where(near)[0][U[near].argmax()])
+    out['top of the head']=c.get('head_top') or int(np.where(near)[0][U[near].argmax()])
     if c.get('tail') is not None: out['tail tip']=c['tail']
     if c.get('horns'): lr(c['horns'],'left horn / ear','right horn / ear')
     return out
