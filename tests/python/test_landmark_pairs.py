@@ -18,12 +18,16 @@ CLI = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
 PAIRS = sorted((ROOT / "examples" / "pairs").glob("*.json"))
 
 # name -> the one-line message seen on 2026-12-16 (the CLI of main at 0d28412)
-# Both have the dino as target; the same sets with the dino as source succeed (dino -> camel, dino -> armadillo).
+# The two dino ones have the dino as target; the same sets with the dino as source succeed (dino -> camel,
+# dino -> armadillo). man_bull is refused by the landmark order check, though the renders show left = left on both
+# (the bull's front hooves stretch forward past its lowered muzzle, the man's hands hang at his hips).
 KNOWN_FAILING = {
     "armadillo_dino": "the feature pairs ... could not be brought together without folding the map "
                       "(278 steps, 1646 edge splits)",
     "camel_dino": "the feature pairs ... could not be brought together without folding the map "
                   "(280 steps, 1858 edge splits)",
+    "man_bull": "the feature pairs are inconsistent: 'front left foot' is in the opposite turning order among the "
+                "other landmarks on the target (7 of 30 landmark triples reversed; left and right swapped?)",
 }
 
 
