@@ -79,7 +79,7 @@ C={
  'bear': dict(up=(0,1,0), fw=(0,0,1), kind='biped', feet=[4116,9726], hands=[8409,4292], snout=794, tail=13749, horns=[8768,7906]),
  'camel': dict(up=(0,1,0), fw=(0,0,1), kind='quad', feet=[8801,9212,9008,9494], snout=None, tail=512),
  'dino': dict(up=(0,0,1), fw=(0,-1,0), kind='biped', feet=[3359,3684], hands=[3612,3619], snout=None, tail=1776),
- 'diplodocus': dict(up=(0,1,0), fw=(1,0,0), kind='quad', feet=[3147,10224,21881,22382], snout=None, tail=15655),
+ 'diplodocus': dict(up=(0,1,0), fw=(1,0,0), kind='quad', feet=[3147,10224,21881,22382], snout=4012, head_turned=True, tail=15655),
  'man': dict(up=(0,0,1), fw=None, kind='biped', feet=[16999,14544], hands=[8645,11989], snout=None, tail=None),
  'armadillo': dict(up=(0,1,0), fw=(0,0,-1), kind='biped', feet=[16958,15759], hands=[1,969], snout=428, tail=17276, horns=[4875,5867]),
  'homer': dict(up=(0,1,0), fw=(0,0,1), kind='biped', feet=[1574,3633], hands=[135,13], snout=None, tail=None),
@@ -139,7 +139,8 @@ def landmarks(m, fwsign=None):
         else:
             head=(U>U.max()-0.25)&(abs(L)<0.1); sn=int(np.where(head)[0][Fw[head].argmax()])
     out['snout / nose tip']=sn
-    near=(np.linalg.norm(P-P[sn],axis=1)<0.3)&(abs(L)<0.02)
+    # a head turned to one side (diplodocus): its own midline through the snout, not the body's
+    near=(np.linalg.norm(P-P[sn],axis=1)<(0.15 if c.get('head_turned') else 0.3))&(abs(L-(L[sn] if c.get('head_turned') else 0))<0.02)
     out['top of the head']=c.get('head_top') or int(np.where(near)[0][U[near].argmax()])
     if c.get('tail') is not None: out['tail tip']=c['tail']
     if c.get('horns'): lr(c['horns'],'left horn / ear','right horn / ear')
