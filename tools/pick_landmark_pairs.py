@@ -81,7 +81,7 @@ C={
  'dino': dict(up=(0,0,1), fw=(0,-1,0), kind='biped', feet=[3359,3684], hands=[3612,3619], snout=None, tail=1776),
  'diplodocus': dict(up=(0,1,0), fw=(1,0,0), kind='quad', feet=[3147,10224,21881,22382], snout=4012, head_turned=True, tail=15655),
  'man': dict(up=(0,0,1), fw=None, kind='biped', feet=[16999,14544], hands=[8645,11989], snout=None, tail=None),
- 'armadillo': dict(up=(0,1,0), fw=(0,0,-1), kind='biped', feet=[16958,15759], hands=[1,969], snout=428, tail=17276, horns=[4875,5867]),
+ 'armadillo': dict(up=(0,1,0), fw=(0,0,-1), kind='biped', midline_bbox=True, feet=[16958,15759], hands=[1,969], snout=428, tail=17276, horns=[4875,5867]),
  'homer': dict(up=(0,1,0), fw=(0,0,1), kind='biped', feet=[1574,3633], hands=[135,13], snout=None, tail=None),
 }
 HEADS={
@@ -115,7 +115,8 @@ def landmarks(m, fwsign=None):
         if (P[c['feet']]@up).mean()>0: up=-up
     left=np.cross(up,fw)
     U,Fw,L=P@up,P@fw,P@left
-    L=L-L[c['feet']].mean()  # the midline between the feet, not the bounding box's
+    if not c.get('midline_bbox'):
+        L=L-L[c['feet']].mean()  # the midline between the feet, not the bounding box's (armadillo: a foot is turned in)
     out={}
     def lr(idx,a,b):
         i,j=sorted(idx,key=lambda k:-L[k]); out[a]=i; out[b]=j
