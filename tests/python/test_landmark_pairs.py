@@ -23,7 +23,7 @@ PAIRS = sorted((ROOT / "examples" / "pairs").glob("*.json"))
 # (the bull's front hooves stretch forward past its lowered muzzle, the man's hands hang at his hips).
 KNOWN_FAILING = {
     "armadillo_dino": "the feature pairs ... could not be brought together without folding the map "
-                      "(278 steps, 1646 edge splits)",
+                      "(283 steps, 1610 edge splits)",
     "camel_dino": "the feature pairs ... could not be brought together without folding the map "
                   "(280 steps, 1858 edge splits)",
     "man_bull": "the feature pairs are inconsistent: 'front left foot' is in the opposite turning order among the "
