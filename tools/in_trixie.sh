@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Runs one command inside the Debian trixie folder made by tools/trixie.sh (Blender 4.3, Python 3.13).
 #
-#   tools/in_trixie.sh [--bind HOST_DIR:CHROOT_DIR]... [--] COMMAND [ARG...]
+#   tools/in_trixie.sh [--bind HOST_DIR:CHROOT_DIR]... [--own-network] [--] COMMAND [ARG...]
+#
+# --own-network: the command also gets a network namespace of its own (no network, only a loopback
+# that is down). The GUI tests run xvfb-run there: an X server listens on an abstract unix socket
+# (@/tmp/.X11-unix/X<n>), which a private /tmp does not hide, so without it Xvfb :99 in the folder
+# would collide with one of the host's (or of another test), and Blender there could reach the wrong one.
 #
 # The command runs in a mount namespace of its own (unshare --mount): /proc, /dev, /dev/shm, /sys, a
 # private /tmp (also HOME) and the source tree at /meshmorph are mounted there and vanish with the
@@ -14,14 +19,16 @@ source_dir=$(cd "$(dirname "$0")/.." && pwd)
 root=${MESHMORPH_TRIXIE_ROOT:-/var/cache/meshmorph/trixie}
 
 binds=("$source_dir:/meshmorph")
+namespaces=(--mount)
 while (($#)); do
   case $1 in
     --bind) binds+=("$2"); shift 2 ;;
+    --own-network) namespaces+=(--net); shift ;;
     --) shift; break ;;
     *) break ;;
   esac
 done
-(($#)) || { echo "usage: $0 [--bind HOST:CHROOT]... COMMAND [ARG...]" >&2; exit 2; }
+(($#)) || { echo "usage: $0 [--bind HOST:CHROOT]... [--own-network] COMMAND [ARG...]" >&2; exit 2; }
 [[ -f $root/.meshmorph-base ]] || { echo "in_trixie: no trixie folder at $root; run tools/trixie.sh" >&2; exit 1; }
 [[ $(id -u) -eq 0 ]] || { echo "in_trixie: needs root (chroot and mount)" >&2; exit 1; }
 
@@ -33,7 +40,7 @@ done < <(env -0)
 
 # Everything below runs in the new mount namespace; its mounts are private (not propagated back), and
 # the command is killed if unshare is (a ctest time-out).
-exec unshare --mount --propagation private --fork --kill-child -- /bin/bash -euo pipefail -c '
+exec unshare "${namespaces[@]}" --propagation private --fork --kill-child -- /bin/bash -euo pipefail -c '
   root=$1; shift
   nbinds=$1; shift
   for ((i = 0; i < nbinds; i++)); do

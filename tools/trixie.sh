@@ -22,9 +22,9 @@ packages=(
   blender python3-dev python3-numpy
   g++ cmake make ccache
   libeigen3-dev libopenmesh-dev nlohmann-json3-dev pybind11-dev libcgal-dev libgmp-dev libmpfr-dev
-  # The GUI tests in a window: a virtual X server (xvfb-run needs xauth), XTest for blender_tests/xinput.py,
-  # and Mesa's software OpenGL (llvmpipe) through GLX and EGL for Blender's window.
-  xvfb xauth libxtst6 libx11-6 libgl1 libglx-mesa0 libegl1 libegl-mesa0 libgl1-mesa-dri
+  # The GUI tests in a window: a virtual X server (xvfb-run needs xauth, and mcookie, which trixie has
+  # in util-linux-extra), XTest for blender_tests/xinput.py, Mesa's software OpenGL (llvmpipe).
+  xvfb xauth util-linux-extra libxtst6 libx11-6 libgl1 libglx-mesa0 libegl1 libegl-mesa0 libgl1-mesa-dri
 )
 
 log() { echo "trixie: $*"; }
