@@ -32,9 +32,10 @@ class XTest:
         self.height = self.xlib.XDisplayHeight(self.display, 0)
 
     def move(self, window, x, y):
-        """Moves the pointer to Blender's window coordinates (x, y); Blender counts y up from the bottom, X down
-        from the top of the screen."""
-        self.xtst.XTestFakeMotionEvent(self.display, -1, round(window.x + x), round(self.height - (window.y + y)), 0)
+        """Moves the pointer to Blender's window coordinates (x, y), rounded to the pixel; Blender counts pixel rows
+        up from the bottom (row 0 the lowest: it takes X's row r for height - 1 - r), X down from the top."""
+        row = self.height - 1 - round(window.y + y)
+        self.xtst.XTestFakeMotionEvent(self.display, -1, round(window.x + x), row, 0)
         self.xlib.XFlush(self.display)
 
     def button(self, button, pressed):
