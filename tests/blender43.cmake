@@ -56,6 +56,29 @@ foreach(script ${_blender43_tests})
     "MESHMORPH_TRIXIE_ROOT=${MESHMORPH_TRIXIE_ROOT};MESHMORPH_DATA_DIR=/meshmorph-data;MESHMORPH_ADDON_DIR=/meshmorph/addon;MESHMORPH_ADDON_ZIP=/meshmorph-build/${_zip_name}")
 endforeach()
 
+# The GUI tests (blender_tests/gui_*.py) in Blender 4.3 with a window, as blender43_<name>: xvfb-run and
+# Mesa's software GL in the folder, in a network namespace of its own (--own-network: the X server's
+# abstract socket is then its own), with the environment and time-out of the 3.4 ones (CMakeLists.txt).
+# Those that quit through Blender's own quit are judged by quit_status.py, which from Blender 4 wants 0.
+# Screenshots go to artifacts/blender43/. (xvfb-run is the folder's, which tools/trixie.sh installs.)
+file(GLOB _blender43_gui_tests ${PROJECT_SOURCE_DIR}/blender_tests/gui_*.py)
+foreach(script ${_blender43_gui_tests})
+  get_filename_component(name ${script} NAME_WE)
+  set(judge)
+  if(name IN_LIST gui_quitting_tests AND SYSTEM_PYTHON3)
+    set(judge ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/blender_tests/quit_status.py ${name} --)
+  endif()
+  add_test(NAME blender43_${name}
+    COMMAND ${judge} ${_in_trixie}
+            --bind ${MESHMORPH_DATA_DIR}:/meshmorph-data
+            --bind ${PROJECT_BINARY_DIR}:/meshmorph-build
+            --own-network
+            xvfb-run -a -s "-screen 0 1280x800x24"
+            blender --factory-startup --python-exit-code 1 --python /meshmorph/blender_tests/${name}.py)
+  set_tests_properties(blender43_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "MESHMORPH_TRIXIE_ROOT=${MESHMORPH_TRIXIE_ROOT};MESHMORPH_DATA_DIR=/meshmorph-data;MESHMORPH_ADDON_DIR=/meshmorph/addon;MESHMORPH_ARTIFACT_DIR=/meshmorph-build/artifacts/blender43")
+endforeach()
+
 # Blender 4.3's own check of the zip as an extension (manifest fields, layout).
 if(TARGET meshmorph_addon_zip)
   add_test(NAME blender43_extension_validate
