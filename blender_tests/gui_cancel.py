@@ -147,8 +147,11 @@ def cancel_with_esc(operator, label):
     if os.environ.get("MESHMORPH_ARTIFACT_DIR"):  # the status bar's progress, for a person to look at
         path = os.path.join(os.environ["MESHMORPH_ARTIFACT_DIR"], f"cancel_{label.replace(' ', '_')}.png")
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        with bpy.context.temp_override(**view3d()):
-            bpy.ops.screen.screenshot(filepath=path)
+        if bpy.app.version >= (4, 0, 0):  # its own screenshot is black under Xvfb and llvmpipe: the X server's
+            xtest().screenshot(view3d()["window"], path)
+        else:
+            with bpy.context.temp_override(**view3d()):
+                bpy.ops.screen.screenshot(filepath=path)
     context = view3d()
     xtest().move(context["window"], context["area"].x + 100, context["area"].y + 100)
     xtest().key("Escape")

@@ -4,7 +4,7 @@ the marker points appear only when they are drawn, and the sidebar shows the pan
 is kept as $MESHMORPH_ARTIFACT_DIR/pairs_panel.png.
 
 Blender 3.4 to 4.4 have no Python API for a sidebar's tab, so the test turns the mouse wheel over the tab strip
-through the X server's XTest extension (xinput.py), as a user would; a newer Blender's
+(Ctrl held from Blender 4) through the X server's XTest extension (xinput.py), as a user would; a newer Blender's
 Region.active_panel_category is used when it exists. The script drives the window from timers and ends Blender
 itself with the test's exit status (os._exit: an exception in a timer does not reach --python-exit-code).
 """
@@ -53,7 +53,7 @@ def import_off(name, location, scale):
 
 
 def count_panel_draws():
-    # Blender looks the draw function up on the class at each redraw; counting shows which tab the sidebar shows.
+    # Counting the panel's draws shows which tab the sidebar shows.
     draw = panel.MESHMORPH_PT_main.draw
 
     def counting_draw(self, context):
@@ -65,8 +65,8 @@ def count_panel_draws():
 
 def build_scene():
     bpy.context.preferences.view.show_splash = False
+    count_panel_draws()  # before registering, so that the registered class counts from the start
     meshmorph.register()
-    count_panel_draws()
     for obj in list(bpy.data.objects):
         bpy.data.objects.remove(obj)
     # Side by side, both facing +Y (the front view's far side), so that the links run across.
@@ -148,22 +148,35 @@ def show_morph_tab(attempt):
         sidebar.active_panel_category = "Morph"
         return
     # Tabs stand at the sidebar's right edge; the wheel over them steps to the next tab, Morph is the last one.
+    # Blender 4 takes the plain wheel there for scrolling: it steps tabs with Ctrl held, as over the whole sidebar.
     scale = bpy.context.preferences.system.ui_scale
     x = sidebar.x + sidebar.width - round(8 * scale)
     y = sidebar.y + sidebar.height - round((60 + 25 * attempt) * scale)
     xtest().move(window, x, y)
+    control = bpy.app.version >= (4, 0, 0)
+    if control:
+        xtest().key("Control_L", True)
     for _ in range(8):
         xtest().click(WHEEL_DOWN)
+    if control:
+        xtest().key("Control_L", False)
 
 
 # --- Screenshots and what they must show ---------------------------------------------------------------------------
 
 def redraw_and_screenshot(path):
+    """Blender 3.x saves its own screenshot; from Blender 4 (4.3 under Xvfb with Mesa's llvmpipe) that one is all
+    black, its front buffer read back empty, so the picture is read from the X server, which holds what was drawn."""
     window, area, _region, _sidebar = view3d()
     with bpy.context.temp_override(window=window, area=area):
         bpy.ops.wm.redraw_timer(type="DRAW_WIN_SWAP", iterations=1)
-        result = bpy.ops.screen.screenshot(filepath=path)
+        if bpy.app.version >= (4, 0, 0):
+            xtest().screenshot(window, path)
+            result = {"FINISHED"}
+        else:
+            result = bpy.ops.screen.screenshot(filepath=path)
     assert result == {"FINISHED"} and os.path.isfile(path), (result, path)
+
 
 
 def load_pixels(path):
@@ -229,8 +242,8 @@ class Run:
     def __init__(self):
         # The sidebar is widened once the window has settled (a drag in the first second does nothing), then the
         # view is framed for the space left.
-        self.steps = [self.switch_tab, self.wait_for_tab, self.widen, self.frame, self.center, self.markers_off,
-                      self.shot_without, self.markers_on, self.shot_with, self.check]
+        self.steps = [self.settle, self.switch_tab, self.wait_for_tab, self.widen, self.frame, self.center,
+                      self.markers_off, self.shot_without, self.markers_on, self.shot_with, self.check]
         self.attempt = 0
         self.draws_before = 0
         self.without = os.path.join(ARTIFACTS, "pairs_panel_no_markers.png")
@@ -246,6 +259,13 @@ class Run:
             self.steps.pop(0)
             delay = 0.3
         return delay
+
+    def settle(self):
+        # Blender 4.3 on Mesa's llvmpipe keeps its main loop busy for seconds at the start (its first draws), and
+        # input sent meanwhile is handled late: the tab strip is driven once the loop keeps time.
+        if not hasattr(self, "settling"):
+            self.settling = support.settled()
+        return next(self.settling, None)
 
     def frame(self):
         frame_objects()
@@ -264,6 +284,9 @@ class Run:
         show_morph_tab(self.attempt)
 
     def wait_for_tab(self):
+        # Blender 4.3 switches the tab on the wheel but may leave the sidebar undrawn until something asks for a
+        # redraw; asking does not change which tab is active.
+        view3d()[1].tag_redraw()
         if DRAWS["main"] > self.draws_before:
             print(f"Morph tab shown (panel drawn {DRAWS['main']} times)", flush=True)
             return None

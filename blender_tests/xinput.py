@@ -4,8 +4,18 @@ Window.event_simulate needs --enable-event-simulate, which the registered test c
 
 import ctypes
 import os
+import struct
+import zlib
 
 BUTTON_LEFT, BUTTON_RIGHT, WHEEL_DOWN = 1, 3, 5
+
+
+class _XImage(ctypes.Structure):
+    """The leading fields of Xlib's XImage, as far as a copy of the pixels needs."""
+    _fields_ = [("width", ctypes.c_int), ("height", ctypes.c_int), ("xoffset", ctypes.c_int), ("format", ctypes.c_int),
+                ("data", ctypes.POINTER(ctypes.c_ubyte)), ("byte_order", ctypes.c_int), ("bitmap_unit", ctypes.c_int),
+                ("bitmap_bit_order", ctypes.c_int), ("bitmap_pad", ctypes.c_int), ("depth", ctypes.c_int),
+                ("bytes_per_line", ctypes.c_int), ("bits_per_pixel", ctypes.c_int)]
 
 
 class XTest:
@@ -26,6 +36,12 @@ class XTest:
         self.xtst.XTestFakeMotionEvent.argtypes = [void, integer, integer, integer, ulong]
         self.xtst.XTestFakeButtonEvent.argtypes = [void, unsigned, integer, ulong]
         self.xtst.XTestFakeKeyEvent.argtypes = [void, unsigned, integer, ulong]
+        self.xlib.XDefaultRootWindow.restype = ulong
+        self.xlib.XDefaultRootWindow.argtypes = [void]
+        self.xlib.XGetImage.restype = ctypes.POINTER(_XImage)
+        self.xlib.XGetImage.argtypes = [void, ulong, integer, integer, unsigned, unsigned, ulong, integer]
+        self.xlib.XFree.argtypes = [void]
+        self.xlib.XSync.argtypes = [void, integer]
         self.display = self.xlib.XOpenDisplay(None)
         if not self.display:
             raise RuntimeError(f"cannot open the X display {os.environ.get('DISPLAY')!r}")
@@ -48,12 +64,55 @@ class XTest:
         self.button(button, True)
         self.button(button, False)
 
-    def key(self, name):
-        """Presses and releases the key of an X keysym name ("Escape", "Return")."""
+    def key(self, name, pressed=None):
+        """Presses and releases the key of an X keysym name ("Escape", "Return"); with pressed True or False only
+        presses or releases it (a modifier held over other input: "Control_L")."""
         code = self.xlib.XKeysymToKeycode(self.display, self.xlib.XStringToKeysym(name.encode()))
-        for pressed in (True, False):
-            self.xtst.XTestFakeKeyEvent(self.display, code, pressed, 0)
+        for state in ((True, False) if pressed is None else (pressed,)):
+            self.xtst.XTestFakeKeyEvent(self.display, code, state, 0)
         self.xlib.XFlush(self.display)
+
+
+    def screenshot(self, window, path):
+        """Saves what the X server shows of Blender's window as an RGB PNG: the pixels on screen, read back from the
+        server. Blender 4.3 under Xvfb with Mesa's llvmpipe reads its own front buffer as black
+        (bpy.ops.screen.screenshot gives an all-black picture), while the server holds what it drew."""
+        self.xlib.XSync(self.display, 0)
+        top = self.height - round(window.y + window.height)
+        image = self.xlib.XGetImage(self.display, self.xlib.XDefaultRootWindow(self.display), round(window.x), top,
+                                    window.width, window.height, 0xFFFFFFFF, 2)  # AllPlanes, ZPixmap
+        if not image:
+            raise RuntimeError("XGetImage failed")
+        try:
+            ximage = image.contents
+            if ximage.bits_per_pixel != 32 or ximage.byte_order != 0:  # the 24-bit screen of the tests: B, G, R, x
+                raise RuntimeError(f"unexpected X image layout: {ximage.bits_per_pixel} bpp, order {ximage.byte_order}")
+            size = ximage.bytes_per_line * ximage.height
+            raw = ctypes.string_at(ximage.data, size)
+            rows = [raw[y * ximage.bytes_per_line:y * ximage.bytes_per_line + 4 * ximage.width]
+                    for y in range(ximage.height)]
+            width, height = ximage.width, ximage.height
+        finally:
+            self.xlib.XFree(ximage.data)
+            self.xlib.XFree(image)
+        scanlines = b"".join(b"\0" + _bgrx_to_rgb(row) for row in rows)
+        _write_png(path, width, height, scanlines)
+
+
+def _bgrx_to_rgb(row):
+    rgb = bytearray(len(row) // 4 * 3)
+    rgb[0::3], rgb[1::3], rgb[2::3] = row[2::4], row[1::4], row[0::4]
+    return bytes(rgb)
+
+
+def _write_png(path, width, height, scanlines):
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8-bit RGB
+    with open(path, "wb") as file:
+        file.write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(scanlines, 6))
+                   + chunk(b"IEND", b""))
 
 
 _xtest = None
