@@ -10,7 +10,8 @@ Each time a real Esc (XTest) is pressed while the worker is in the library, and 
 - the worker is gone then: no meshmorph thread in threading.enumerate() and no more threads in the
   process than before (the library's own std::async threads included);
 - the process's CPU time grows by less than 0.2 s over the next second (while the library ran it grew by
-  more than 0.5 s per second, which shows the measurement sees the worker);
+  more than 0.5 s per second, which shows the measurement sees the worker); Mesa's software rasterizer
+  threads (llvmpipe-N, Blender's drawing under Xvfb) are left out of both figures;
 - nothing is left behind: the counts of objects, meshes and collections are as before.
 Last a bake is started and Blender quit under it (the operator's cancel stops the worker); the harness
 (quit_status.py) checks how Blender exits.
@@ -96,9 +97,23 @@ def counts():
 
 
 def cpu_seconds():
-    """User + system CPU time of the whole process (every thread) from /proc."""
-    fields = pathlib.Path("/proc/self/stat").read_text().rsplit(")", 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    """User + system CPU time of the whole process from /proc (every thread, ended ones too), less that of the
+    rasterizer threads of Mesa's software OpenGL (llvmpipe-N): under Xvfb Blender draws its window on the CPU,
+    and in Blender 4.3 the redraws after a cancel (two 46,000-vertex meshes) took 0.7 s of the next second
+    there, none of it the worker's. (Were a rasterizer thread to end, its time would count again: only ever
+    against the test.)"""
+    def ticks(stat):
+        fields = stat.read_text().rsplit(")", 1)[1].split()
+        return int(fields[11]) + int(fields[12])
+
+    total = ticks(pathlib.Path("/proc/self/stat"))
+    for task in pathlib.Path("/proc/self/task").iterdir():
+        try:
+            if (task / "comm").read_text().startswith("llvmpipe-"):
+                total -= ticks(task / "stat")
+        except OSError:  # the thread ended meanwhile
+            pass
+    return total / os.sysconf("SC_CLK_TCK")
 
 
 def process_threads():
