@@ -261,8 +261,8 @@ class Run:
         return delay
 
     def settle(self):
-        # Blender 4.3 on Mesa's llvmpipe keeps its main loop busy for seconds at the start (its first draws), and
-        # input sent meanwhile is handled late: the tab strip is driven once the loop keeps time.
+        # Blender 4.3 on Mesa's llvmpipe can keep its main thread busy for seconds after the window opens (seen
+        # by a probe: timers late by 9 s); the tab strip is driven once the loop keeps time, as gui_cancel does.
         if not hasattr(self, "settling"):
             self.settling = support.settled()
         return next(self.settling, None)

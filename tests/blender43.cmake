@@ -10,6 +10,7 @@
 #    (tools/test.sh sets it); it fails when the folder is not ready. Then the build also keeps the
 #    module for trixie's Python 3.13 up to date (target meshmorph_module_trixie, in all), and the
 #    zip holds it.
+# 3. Every blender_tests/gui_*.py in Blender 4.3 with a window, as blender43_<name> (below).
 
 if(TARGET meshmorph_addon_zip AND TEST blender_test_package_install)
   set_property(TEST blender_test_package_install APPEND PROPERTY ENVIRONMENT
