@@ -242,5 +242,8 @@ def main():
 
 if bpy.app.background:
     raise SystemExit("gui_cancel.py needs a window: run it under xvfb-run without -b")
+# No splash over the window (set before it opens; Blender 4.3 shows its Quick Setup splash otherwise, which stayed
+# open through the test's Esc presses).
+bpy.context.preferences.view.show_splash = False
 meshmorph.register()
 main()
