@@ -78,6 +78,12 @@ foreach(script ${_blender43_gui_tests})
             blender --factory-startup --python-exit-code 1 --python /meshmorph/blender_tests/${name}.py)
   set_tests_properties(blender43_${name} PROPERTIES TIMEOUT 300 ENVIRONMENT
     "MESHMORPH_TRIXIE_ROOT=${MESHMORPH_TRIXIE_ROOT};MESHMORPH_DATA_DIR=/meshmorph-data;MESHMORPH_ADDON_DIR=/meshmorph/addon;MESHMORPH_ARTIFACT_DIR=/meshmorph-build/artifacts/blender43")
+  # Never at once with the same test in 3.4 (ctest -j): gui_cancel's and gui_bake's time bounds assume one
+  # large morph on the machine's cores; both cancel tests together missed them (library 0.48 s of 0.5 s, a
+  # thread not yet gone).
+  if(TEST blender_${name})
+    set_tests_properties(blender_${name} blender43_${name} PROPERTIES RESOURCE_LOCK meshmorph_${name})
+  endif()
 endforeach()
 
 # Blender 4.3's own check of the zip as an extension (manifest fields, layout).
