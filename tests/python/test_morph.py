@@ -43,8 +43,9 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
     assert r["parameterization"]["source"]["flipped_faces"] == 0
     assert r["approximation"]["target_hausdorff_percent"] < 1e-6  # t = 1 is the target surface
     assert 0 < r["approximation"]["source_hausdorff_percent"] <= r["metamesh"]["max_error_percent"] + 1e-9 <= 0.5
-    # The repairs come first (a clean mesh is left as it is), then validation.
-    assert [s for _, s in stages][:2] == ["repair", "validate"] and stages[-1] == (1.0, "done")
+    # The repairs come first (a clean mesh is left as it is; asked between its steps), then validation.
+    order = [s for k, (_, s) in enumerate(stages) if k == 0 or stages[k - 1][1] != s]
+    assert order[:2] == ["repair", "validate"] and stages[-1] == (1.0, "done")
     assert [f for f, _ in stages] == sorted(f for f, _ in stages)
 
 
