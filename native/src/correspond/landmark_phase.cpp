@@ -218,9 +218,11 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
   double increment = kLargestIncrement;
   int remeshing = 0, increments = 0;
   bool conformed = false;  // T made to follow the cage's edges (once)
+  // The faces around each vertex; T's faces change only by split_around below (carry_by_cage ends the
+  // phase when it changes them).
+  auto around = faces_around(T);
   while (increments++ < kMaxIncrements) {
     check_cancel(keep_going);
-    const auto around = faces_around(T);
     // Landmarks are held only once all of them are close: one held early can stand in the way of
     // another (its goal beyond the held one's edge), which no later step could undo.
     if (std::all_of(landmarks.begin(), landmarks.end(), [&](const Landmark& l) { return l.fixed || close_to_goal(T, l, around[l.vertex]); }))
@@ -281,6 +283,7 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
     if (remeshing++ >= kMaxRemeshing) break;
     for (const Landmark& l : landmarks)
       if (!l.fixed) report.edge_splits += split_around(T, l.vertex);
+    around = faces_around(T);
     increment = kLargestIncrement;
   }
   std::string late;
