@@ -22,6 +22,18 @@ def fresh_file():
     bpy.ops.wm.read_homefile(use_empty=True)
 
 
+def set_up_pairs(source, target, pairs, repair="SAFE"):
+    """The scene's morph settings: source, target, repair level, object space, and (source vertex,
+    target vertex, name) pairs."""
+    settings = bpy.context.scene.meshmorph
+    settings.source, settings.repair, settings.space = source, repair, "OBJECT"
+    source.meshmorph.target = target
+    source.meshmorph.pairs.clear()
+    for s, t, name in pairs:
+        item = source.meshmorph.pairs.add()
+        item.source_vertex, item.target_vertex, item.name = s, t, name
+
+
 def run_tests(namespace):
     """Runs every test_* function of the calling script; prints 'N passed, M failed'."""
     tests = [(name, fn) for name, fn in namespace.items() if name.startswith("test_") and callable(fn)]

@@ -45,16 +45,6 @@ def extreme_pairs(source, target):
     return pairs
 
 
-def set_up(source, target, pairs, repair="SAFE"):
-    settings = bpy.context.scene.meshmorph
-    settings.source, settings.repair, settings.space = source, repair, "OBJECT"
-    source.meshmorph.target = target
-    source.meshmorph.pairs.clear()
-    for s, t, name in pairs:
-        item = source.meshmorph.pairs.add()
-        item.source_vertex, item.target_vertex, item.name = s, t, name
-
-
 def fingerprint(obj):
     vertices, faces, _ = mesh_arrays(obj)
     return (hashlib.sha1(vertices.tobytes()).hexdigest(), hashlib.sha1(faces.tobytes()).hexdigest(),
@@ -84,7 +74,7 @@ INWARD = "Inside Out: the faces point inward (the mesh is inside out: flipped no
 
 def test_inside_out_with_repair_none_is_named_inside_out():
     source, target = inside_out_pair()
-    set_up(source, target, extreme_pairs(source, target), repair="NONE")
+    support.set_up_pairs(source, target, extreme_pairs(source, target), repair="NONE")
     before = fingerprint(source), fingerprint(target)
     # Either method may refuse (the pairs cannot be aligned without folding) or bake a result that faces
     # inward (seen both ways with the common method on this pair); either way the message says why.
@@ -108,7 +98,7 @@ def test_inside_out_with_repair_none_is_named_inside_out():
 def test_inside_out_refusal_is_named_inside_out():
     # The refusal of the run above, made certain: the library stands in with the error it gives there.
     source, target = inside_out_pair()
-    set_up(source, target, extreme_pairs(source, target), repair="NONE")
+    support.set_up_pairs(source, target, extreme_pairs(source, target), repair="NONE")
     morph = api.morph
 
     def refuses(*args, **kwargs):
@@ -131,7 +121,7 @@ def test_inside_out_refusal_is_named_inside_out():
 
 def test_inside_out_with_repair_safe_bakes():
     source, target = inside_out_pair()
-    set_up(source, target, extreme_pairs(source, target), repair="SAFE")
+    support.set_up_pairs(source, target, extreme_pairs(source, target), repair="SAFE")
     assert bpy.ops.meshmorph.bake() == {"FINISHED"}
     assert [obj.name for obj in bpy.data.objects if obj.meshmorph.role == "RESULT"] == ["Egg to Inside Out morph"]
 
@@ -153,7 +143,7 @@ def test_mirror_modifier_warning_stays_in_the_failed_bake_report():
     half = half_sphere_with_mirror()
     vertices, faces = uv_sphere_arrays()
     target = mesh_object("Ball", vertices, faces, location=(4, 0, 0))
-    set_up(half, target, extreme_pairs(half, target))
+    support.set_up_pairs(half, target, extreme_pairs(half, target))
     before = fingerprint(half), fingerprint(target)
     depsgraph = bpy.context.evaluated_depsgraph_get()
     assert len(half.evaluated_get(depsgraph).data.vertices) > len(half.data.vertices)  # the mirror adds some

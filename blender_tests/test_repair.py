@@ -53,16 +53,6 @@ def extreme_pairs(source, target, allowed=None):
     return pairs
 
 
-def set_up(source, target, pairs, repair="SAFE"):
-    settings = bpy.context.scene.meshmorph
-    settings.source, settings.repair, settings.space = source, repair, "OBJECT"
-    source.meshmorph.target = target
-    source.meshmorph.pairs.clear()
-    for s, t, name in pairs:
-        item = source.meshmorph.pairs.add()
-        item.source_vertex, item.target_vertex, item.name = s, t, name
-
-
 def fingerprint(obj):
     """What neither the bake nor Make Morphable may change on the user's object."""
     vertices, faces, _ = mesh_arrays(obj)
@@ -73,7 +63,7 @@ def fingerprint(obj):
 def bake_with_note(source, target, pairs, words, repair="SAFE"):
     """Bakes, checks the note and that the pairs meet: the result's vertex at each target feature (Target
     key) sits on its source feature (Basis)."""
-    set_up(source, target, pairs, repair)
+    support.set_up_pairs(source, target, pairs, repair)
     before = fingerprint(source), fingerprint(target)
     obj, job, result = bake.bake(bpy.context)
     messages = [text for _, text in job.messages]
@@ -104,7 +94,7 @@ def test_suzanne_with_her_eyes_bakes_with_holes_filled():
     head = np.nonzero(api.repair_mesh(vertices, faces)["output_vertex"] >= 0)[0]  # the largest piece
     pairs = extreme_pairs(monkey, target, allowed=head)
     # The safe repairs keep the head and leave its eye holes; the refusal says how to fill them.
-    set_up(monkey, target, pairs, "SAFE")
+    support.set_up_pairs(monkey, target, pairs, "SAFE")
     try:
         bake.bake(bpy.context)
     except bake.BakeError as error:
