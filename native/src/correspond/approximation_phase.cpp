@@ -36,7 +36,8 @@ void keep_worse(WorstPoint& worst, const WorstPoint& candidate) {
 // `worst`; +infinity where a walk gave up. `in_T` holds the face of T of every input vertex from the
 // round before (-1: none yet); only those in dirty faces are located again, from there.
 std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
-                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<WorstPoint>& worst) {
+                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<WorstPoint>& worst,
+                        const KeepGoing& keep_going) {
   const std::size_t m = T.faces.size();
   worst.resize(m);
   for (std::size_t f = 0; f < m; ++f)
@@ -46,11 +47,9 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   const std::size_t ni = static_cast<std::size_t>(input.S().rows());
   in_T.resize(ni, -1);
   std::vector<SurfacePoint> at(ni);
-  detail::parallel_blocks(ni, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t j = begin; j < end; ++j) {
-      if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) continue;
-      at[j] = locator.locate(input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose()), in_T[j]);
-    }
+  for_each_until_cancelled(ni, keep_going, [&](std::size_t j) {
+    if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) return;
+    at[j] = locator.locate(input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose()), in_T[j]);
   });
   for (std::size_t j = 0; j < ni; ++j) {
     if (at[j].face < 0) continue;  // not moved
@@ -72,30 +71,28 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<WorstPoint> edge_worst(keys.size());
   std::atomic<std::size_t> sampled{0};
-  detail::parallel_blocks(keys.size(), [&](std::size_t begin, std::size_t end) {
+  for_each_until_cancelled(keys.size(), keep_going, [&](std::size_t e) {
     std::vector<InputMap::Crossing> crossings;
-    for (std::size_t e = begin; e < end; ++e) {
-      const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
-      WorstPoint& w = edge_worst[e];
-      const auto consider = [&](double error, double mu) {
-        if (error > w.error) w = {error, WorstPoint::kOnEdge, Vec3::Zero(), u, v, mu};
-      };
-      if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
-        // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
-        // edge at 15 points instead, and count it (the report's sampled_edges).
-        ++sampled;
-        for (int k = 1; k < 16; ++k) {
-          const double t = k / 16.0;
-          Vec3 q = (1 - t) * E[u] + t * E[v];
-          if (T.sphere) q.normalize();
-          const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
-          consider((on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm(), t);
-        }
-        continue;
+    const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
+    WorstPoint& w = edge_worst[e];
+    const auto consider = [&](double error, double mu) {
+      if (error > w.error) w = {error, WorstPoint::kOnEdge, Vec3::Zero(), u, v, mu};
+    };
+    if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
+      // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
+      // edge at 15 points instead, and count it (the report's sampled_edges).
+      ++sampled;
+      for (int k = 1; k < 16; ++k) {
+        const double t = k / 16.0;
+        Vec3 q = (1 - t) * E[u] + t * E[v];
+        if (T.sphere) q.normalize();
+        const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
+        consider((on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm(), t);
       }
-      for (const auto& c : crossings)
-        consider((c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm(), c.mu);
+      return;
     }
+    for (const auto& c : crossings)
+      consider((c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm(), c.mu);
   });
   // An edge's error belongs to both faces beside it (the other one, if clean, measured it before).
   const auto worst_of = [&](int u, int v) -> const WorstPoint& {
@@ -177,12 +174,16 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
   return n.dot(input.normal(p.face)) < 0;
 }
 
-void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l) {
+void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body) {
+  if (!detail::parallel_for_while(n, keep_going, body)) throw CancelledError("the morph was cancelled");
+}
+
+void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l, const KeepGoing& keep_going) {
   // Vertices already lifted keep their point; a new one starts its search at the face it was given.
   const std::size_t n = static_cast<std::size_t>(T.vertices()), known = l.x.size();
   l.on.resize(n);
   l.x.resize(n);
-  detail::parallel_for(n - std::min(n, known), [&](std::size_t k) {
+  for_each_until_cancelled(n - std::min(n, known), keep_going, [&](std::size_t k) {
     const std::size_t i = known + k;
     l.on[i] = input.locate(E[i], l.on[i].face);
     l.x[i] = input.lift(l.on[i]);
@@ -208,22 +209,22 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
   for (;;) {
     if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
-    lift(T, T.a, source, on_source);
-    lift(T, T.b, target, on_target);
+    lift(T, T.a, source, on_source, keep_going);
+    lift(T, T.b, target, on_target, keep_going);
     if (options.flips) {
       std::vector<char> changed(T.faces.size(), 1);
       for (std::size_t f = 0; f < before.size(); ++f) changed[f] = before[f] != T.faces[f];
       report.edge_flips += flip_toward_surfaces(T, source, target, on_source, on_target, source_tolerance,
-                                                target_tolerance, changed);
+                                                target_tolerance, changed, keep_going);
     }
     report.edge_flips += flip_degenerate_faces(T, on_source, on_target);
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
-    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws);
-    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, wt);
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws, keep_going);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, wt, keep_going);
     against_s.resize(T.faces.size(), 0);
     against_t.resize(T.faces.size(), 0);
-    detail::parallel_for(T.faces.size(), [&](std::size_t f) {
+    for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
       if (!dirty[f]) return;
       against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
       against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
@@ -278,8 +279,10 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       for (const int g : edges.of(u, v))
         if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[g] = 1;  // new faces are not in `over`
     };
+    std::size_t done = 0;
     for (const auto& [ratio, f] : over) {
       if (T.vertices() >= max_vertices) break;
+      if (++done % 1024 == 0 && keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
       if (touched[f]) continue;  // changed by a split before in this round: measured again next round
       const bool on_target_side = target_side[f];
       const bool tolerance_over = ratio < 0;

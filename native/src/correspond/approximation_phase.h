@@ -8,6 +8,8 @@
 // points, and each is measured; in the disk this is exact, on the sphere up to the curvature of the
 // domain over one face.
 
+#include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "correspond/common_mesh.h"
@@ -16,6 +18,10 @@
 
 namespace meshmorph::correspond {
 
+// Runs body(i) for i in [0, n) on the machine's cores; throws CancelledError when keep_going says stop
+// (asked about every 20 ms, see detail::parallel_for_while), so that a cancel need not wait for a long
+// loop over all of T to end.
+void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body);
 
 // Where T's vertices lie on one input: a surface point and its 3D position each.
 struct Lifting {
@@ -25,7 +31,8 @@ struct Lifting {
 
 // Lifts the vertices of T that l does not hold yet through their embedding E (T.a or T.b) onto the
 // input; l.on[i].face, where given, is the face its search starts from.
-void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l);
+void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l,
+          const KeepGoing& keep_going = {});
 
 // Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre.
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,

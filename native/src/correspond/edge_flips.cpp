@@ -49,7 +49,7 @@ double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source,
 
 int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
                          const Lifting& on_target, double source_tolerance, double target_tolerance,
-                         const std::vector<char>& near) {
+                         const std::vector<char>& near, const KeepGoing& keep_going) {
   constexpr double kWorthFlipping = 0.1, kBetterBy = 0.7, kSmallestAngle = 5 * M_PI / 180,
                    kSmallestSurfaceAngle = 1 * M_PI / 180;
   EdgeFaces edges(T.faces);
@@ -61,7 +61,7 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 
   std::vector<Candidate> candidates(keys.size(), Candidate{-1, -1, 0});
-  detail::parallel_for(keys.size(), [&](std::size_t e) {
+  for_each_until_cancelled(keys.size(), keep_going, [&](std::size_t e) {
     const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
     EdgeQuad q{};
     if (!edge_quad(T, edges, u, v, q)) return;

@@ -23,7 +23,7 @@ double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source,
 // flipped earlier in the sweep waits for the next one. Returns the number of flips.
 int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
                          const Lifting& on_target, double source_tolerance, double target_tolerance,
-                         const std::vector<char>& near);
+                         const std::vector<char>& near, const KeepGoing& keep_going = {});
 
 // Faces of no area on a lifted surface (three corners lifted onto one line: where T's vertices sit on a
 // straight crease of an input, or two on one input point) have their longest edge flipped, where both

@@ -306,7 +306,12 @@ PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmar
   std::vector<char> held(T.b.size(), 0);
   for (const Landmark& l : landmarks) held[l.vertex] = 1;
   const BarrierNewton solver(T, T.a, held);
-  while (report.iterations < max_iterations) {
+  // The energy is at least 4 per unit area, exactly 4 where every face's map is a rotation (T.b a turned
+  // copy of T.a: one pair, identical inputs): nothing to relax then, and a Newton step on a T as large as
+  // an input's map (the factorization alone takes seconds at 150,000 vertices) would change nothing.
+  constexpr double kRigid = 4 * (1 + 1e-9);
+  const bool rigid = solver.energy(T, T.b, {}) <= kRigid * solver.reference_area();
+  while (!rigid && report.iterations < max_iterations) {
     check_cancel(keep_going);
     const NewtonStep step = solver.step(T, {});
     ++report.iterations;
