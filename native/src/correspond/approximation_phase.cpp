@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "correspond/edge_flips.h"
+#include "detail/cancel_check.h"
 #include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "meshmorph/error.h"
@@ -44,13 +45,22 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
     if (dirty[f]) worst[f] = WorstPoint{};
   // The input's vertices inside T's faces.
   const PointLocator locator(rows_of(E), rows_of(T.faces), T.sphere ? WarpDomain::kSphere : WarpDomain::kDisk);
+  const auto check = [&keep_going] {
+    if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+  };
+  check();
   const std::size_t ni = static_cast<std::size_t>(input.S().rows());
   in_T.resize(ni, -1);
+  if (std::find(in_T.begin(), in_T.end(), -1) != in_T.end()) {  // points without a hint: they need the grid
+    locator.build_grid();
+    check();
+  }
   std::vector<SurfacePoint> at(ni);
   for_each_until_cancelled(ni, keep_going, [&](std::size_t j) {
     if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) return;
     at[j] = locator.locate(input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose()), in_T[j]);
   });
+  check();
   for (std::size_t j = 0; j < ni; ++j) {
     if (at[j].face < 0) continue;  // not moved
     in_T[j] = at[j].face;
@@ -67,8 +77,10 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   for (std::size_t f = 0; f < m; ++f)
     if (dirty[f])
       for (int k = 0; k < 3; ++k) keys.push_back(detail::edge_key(T.faces[f][k], T.faces[f][(k + 1) % 3]));
+  check();
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  check();
   std::vector<WorstPoint> edge_worst(keys.size());
   std::atomic<std::size_t> sampled{0};
   for_each_until_cancelled(keys.size(), keep_going, [&](std::size_t e) {
@@ -175,7 +187,12 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
 }
 
 void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body) {
-  if (!detail::parallel_for_while(n, keep_going, body)) throw CancelledError("the morph was cancelled");
+  const detail::CancelCheck cancel(keep_going, "correspondence");
+  // A block that throws leaves the other to end at its own next poll (parallel_blocks waits for it).
+  detail::parallel_for(n, [&](std::size_t i) {
+    if ((i & 63) == 0) cancel();
+    body(i);
+  });
 }
 
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l, const KeepGoing& keep_going) {
@@ -207,21 +224,31 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   std::vector<char> against_s, against_t;
   std::vector<int> source_in_T, target_in_T;
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
-  for (;;) {
+  // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
+  // a second, a round more than a second.
+  const auto check = [&keep_going] {
     if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+  };
+  for (;;) {
+    check();
     lift(T, T.a, source, on_source, keep_going);
     lift(T, T.b, target, on_target, keep_going);
+    check();
     if (options.flips) {
       std::vector<char> changed(T.faces.size(), 1);
       for (std::size_t f = 0; f < before.size(); ++f) changed[f] = before[f] != T.faces[f];
       report.edge_flips += flip_toward_surfaces(T, source, target, on_source, on_target, source_tolerance,
                                                 target_tolerance, changed, keep_going);
     }
+    check();
     report.edge_flips += flip_degenerate_faces(T, on_source, on_target);
+    check();
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
     report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws, keep_going);
+    check();
     report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, wt, keep_going);
+    check();
     against_s.resize(T.faces.size(), 0);
     against_t.resize(T.faces.size(), 0);
     for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
@@ -230,6 +257,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
     });
     before = T.faces;
+    check();
     // Faces over, worst first (by the larger of their two errors in units of the tolerance).
     std::vector<std::pair<double, int>> over;
     std::vector<int> facing;  // within the tolerance but facing against an input
@@ -269,6 +297,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     std::sort(over.begin(), over.end());
     for (const int f : facing) over.emplace_back(0.0, f);  // after every face over the tolerance
     EdgeFaces edges(T.faces);
+    check();
     std::vector<char> touched(T.faces.size(), 0);
     const int vertices_before = T.vertices();
     const auto added = [&](int u) {  // the new vertex's lifting searches start where u's did

@@ -18,9 +18,8 @@
 
 namespace meshmorph::correspond {
 
-// Runs body(i) for i in [0, n) on the machine's cores; throws CancelledError when keep_going says stop
-// (asked about every 20 ms, see detail::parallel_for_while), so that a cancel need not wait for a long
-// loop over all of T to end.
+// Runs body(i) for i in [0, n) on the machine's cores, polling keep_going (detail::CancelCheck) so that
+// a cancel need not wait for a long loop over all of T to end; throws CancelledError.
 void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body);
 
 // Where T's vertices lie on one input: a surface point and its 3D position each.

@@ -161,6 +161,10 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
       T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
       report.vertex_cap, on_source, on_target, options.keep_going,
       {options.insert_worst_points, options.flips});
+  const auto check = [&options] {
+    if (options.keep_going && !options.keep_going()) throw CancelledError("the morph was cancelled");
+  };
+  check();
   report.approximation.source_max_error /= source_unit;
   report.approximation.max_error_percent /= target_unit;
 
@@ -178,7 +182,9 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
   }
   result.source_domain = rows_of(T.a);
   result.target_domain = rows_of(T.b);
+  check();
   report.fold_free_source = certified(T, T.a, result.F);
+  check();
   report.fold_free_target = certified(T, T.b, result.F);
   MESHMORPH_REQUIRE(report.fold_free_source && report.fold_free_target, Error,
                     "internal: the common triangulation folded in the ",

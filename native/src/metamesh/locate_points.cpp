@@ -6,7 +6,8 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
+#include <memory>
+#include <mutex>
 
 #include "detail/cancel_check.h"
 #include "detail/edge_key.h"
@@ -39,8 +40,11 @@ class FaceGrid {
       const auto a = cell_of(lo.array() - pad), b = cell_of(hi.array() + pad);
       for (int x = a[0]; x <= b[0]; ++x)
         for (int y = a[1]; y <= b[1]; ++y)
-          for (int z = a[2]; z <= b[2]; ++z) faces_[key(x, y, z)].push_back(static_cast<int>(f));
+          for (int z = a[2]; z <= b[2]; ++z) listed_.emplace_back(key(x, y, z), static_cast<int>(f));
     }
+    // One sorted list of (cell, face), not a map of lists: building a list per cell was most of the cost
+    // of a locator rebuilt every round of a refinement.
+    std::sort(listed_.begin(), listed_.end());
   }
 
   // The faces listed in q's cell, or with reach 1 in the 27 cells around it.
@@ -50,10 +54,10 @@ class FaceGrid {
     for (int x = std::max(c[0] - reach, 0); x <= std::min(c[0] + reach, cells_ - 1); ++x)
       for (int y = std::max(c[1] - reach, 0); y <= std::min(c[1] + reach, cells_ - 1); ++y)
         for (int z = std::max(c[2] - reach, 0); z <= std::min(c[2] + reach, cells_ - 1); ++z) {
-          const auto it = faces_.find(key(x, y, z));
-          if (it == faces_.end()) continue;
-          for (const int f : it->second)
-            if (!visit(f)) return;
+          const long long cell = key(x, y, z);
+          auto it = std::lower_bound(listed_.begin(), listed_.end(), std::make_pair(cell, -1));
+          for (; it != listed_.end() && it->first == cell; ++it)
+            if (!visit(it->second)) return;
         }
   }
 
@@ -67,19 +71,27 @@ class FaceGrid {
   long long key(int x, int y, int z) const { return (static_cast<long long>(x) * cells_ + y) * cells_ + z; }
 
   int cells_ = 1;
-  std::unordered_map<long long, std::vector<int>> faces_;
+  std::vector<std::pair<long long, int>> listed_;  // (cell key, face), sorted
 };
 
 }  // namespace
 
+// Built on the first point a walk cannot find (many users locate every point by a walk from a
+// neighbour's face, and a locator rebuilt each round of a refinement then never needs it).
 struct PointLocator::Grid {
-  FaceGrid faces;
+  std::once_flag built;
+  std::unique_ptr<FaceGrid> faces;
 };
+
+const PointLocator::Grid& PointLocator::built_grid() const {
+  std::call_once(grid_->built, [this] { grid_->faces = std::make_unique<FaceGrid>(S_, F_, domain_); });
+  return *grid_;
+}
 
 PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain domain)
     : S_(S), F_(F), domain_(domain) {
   MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
-  grid_ = std::make_unique<Grid>(Grid{FaceGrid(S_, F_, domain)});
+  grid_ = std::make_unique<Grid>();
   // Neighbours across edges: the two directed copies of an edge meet when sorted by (min, max).
   std::vector<std::pair<long long, int>> edges;  // (edge key, 3 * f + k)
   edges.reserve(static_cast<std::size_t>(3 * F_.rows()));
@@ -146,8 +158,9 @@ SurfacePoint PointLocator::locate(const Vec3& q) const {
     consider(f);
     return best < 0;
   };
-  grid_->faces.visit_near(q, 0, until_inside);
-  if (best < 0) grid_->faces.visit_near(q, 1, until_inside);  // rounding on a cell's edge
+  const FaceGrid& faces = *built_grid().faces;
+  faces.visit_near(q, 0, until_inside);
+  if (best < 0) faces.visit_near(q, 1, until_inside);  // rounding on a cell's edge
   // Last resort, for points outside the disk or the map's reach: every face (rare by construction).
   for (Eigen::Index f = 0; f < F_.rows() && best < -1e-9; ++f) consider(static_cast<int>(f));
   // A map of a few faces each larger than a hemisphere's reach, or a point that is not finite: never

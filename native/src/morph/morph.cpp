@@ -165,10 +165,10 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   // The two maps are independent: the target's is made on a second thread meanwhile.
   const std::function<bool()> keep_parameterizing = keep_going_at(0.1, "parameterize");
   auto target_job = std::async(std::launch::async,
-                               [&] { return parameterize(Vt, Ft, ParamMethod::kDefault, keep_parameterizing); });
+                               [&] { return parameterize(Vt, Ft, target_mesh, ParamMethod::kDefault, keep_parameterizing); });
   Parameterization source_map;
   try {
-    source_map = parameterize(Vs, Fs, ParamMethod::kDefault, keep_parameterizing);
+    source_map = parameterize(Vs, Fs, source_mesh, ParamMethod::kDefault, keep_parameterizing);
   } catch (...) {
     target_job.wait();  // the job reads Vt and Ft, which the caller may free once this throws
     throw;
@@ -202,6 +202,7 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     // the method (it still has one on some disk pairs: faces lifted to one rim point) is an error,
     // not a broken mesh.
     for (const MatrixX3d* shape : {&T.source, &T.target}) {
+      report_progress(0.9, "correspond");  // each check takes a few tenths of a second at 150,000 vertices
       const MeshReport lifted = validate_mesh(*shape, T.F);
       MESHMORPH_REQUIRE(lifted.topology == source_mesh.topology, InvalidMeshError, "the common method's metamesh is not a valid ",
                         to_string(source_mesh.topology), "-like mesh at t = ", shape == &T.source ? 0 : 1, " (",

@@ -62,8 +62,12 @@ const char* to_string(ParamMethod method) {
 
 Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method,
                               const std::function<bool()>& keep_going) {
+  return parameterize(V, F, validate_mesh(V, F), method, keep_going);
+}
+
+Parameterization parameterize(const VerticesRef& V, const FacesRef& F, const MeshReport& mesh, ParamMethod method,
+                              const std::function<bool()>& keep_going) {
   const auto start = std::chrono::steady_clock::now();
-  const MeshReport mesh = validate_mesh(V, F);
   require_supported(mesh);
   const bool disk = mesh.topology == Topology::kDisk;
   if (method == ParamMethod::kDefault) method = disk ? ParamMethod::kElrp : ParamMethod::kCurvature;
@@ -92,6 +96,7 @@ Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMeth
     options.method = method == ParamMethod::kAlexa ? SphereMethod::kAlexa : SphereMethod::kCurvature;
     options.allow_folds = method == ParamMethod::kAlexa;
     options.keep_going = keep_going;
+    options.validated = true;
     SphereMap map = map_to_sphere(V, F, options);
     const SphereDistortion d = sphere_distortion(V, F, map.S);
     r["flipped_faces"] = map.validity.flipped_faces;

@@ -67,12 +67,14 @@ SimplifyResult continue_simplification(const SimplifyResult& fine, const Simplif
 
 SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMapOptions& options) {
   const detail::CancelCheck cancel(options.keep_going, "sphere map");
-  const MeshReport report = validate_mesh(V, F);
-  cancel();
-  require_supported(report);
-  MESHMORPH_REQUIRE(report.topology == Topology::kSphere, InvalidMeshError,
-                    "a sphere map needs a closed genus-0 mesh; this mesh has ", report.boundary_loops,
-                    " boundary loops");
+  if (!options.validated) {
+    const MeshReport report = validate_mesh(V, F);
+    cancel();
+    require_supported(report);
+    MESHMORPH_REQUIRE(report.topology == Topology::kSphere, InvalidMeshError,
+                      "a sphere map needs a closed genus-0 mesh; this mesh has ", report.boundary_loops,
+                      " boundary loops");
+  }
   const MatrixX3d Vn = compute_normalization(V).apply(V);
   cancel();
   SphereMap map;
@@ -87,6 +89,7 @@ SphereMap map_to_sphere(const VerticesRef& V, const FacesRef& F, const SphereMap
     SimplifyOptions coarse;
     if (options.keep_going) coarse.progress = [&](double) { return options.keep_going(); };
     coarse.target_vertices = std::max<std::size_t>(options.coarse_vertices, 4);
+    coarse.validated = true;  // checked above or by the caller (the normalization keeps what was checked)
     SimplifyResult simplified = simplify(Vn, F, coarse);
     map.seconds_simplify = since(start);
     map.simplified_faces = simplified.mesh.F;

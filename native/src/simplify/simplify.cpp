@@ -37,13 +37,20 @@ class ProgressObserver : public OpenMesh::Decimater::Observer {
 }  // namespace
 
 SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyOptions& options) {
-  require_supported(validate_mesh(V, F));
+  // Between the steps before decimation (each takes a few tenths of a second at 150,000 vertices and
+  // polls nothing), the caller is asked too.
+  const auto between_steps = [&options] {
+    if (options.progress && !options.progress(0.0)) throw CancelledError("simplification was cancelled");
+  };
+  if (!options.validated) require_supported(validate_mesh(V, F));
+  between_steps();
   for (const int k : options.keep)
     MESHMORPH_REQUIRE(k >= 0 && k < V.rows(), InvalidMeshError, "vertex ", k, " to keep does not exist (the mesh has ",
                       V.rows(), " vertices)");
 
   detail::OmMesh mesh = detail::to_openmesh(V, F);
   mesh.update_face_normals();
+  between_steps();
   for (const int k : options.keep) mesh.status(OpenMesh::VertexHandle(k)).set_locked(true);
 
   SimplifyResult result;
@@ -84,6 +91,7 @@ SimplifyResult simplify(const VerticesRef& V, const FacesRef& F, const SimplifyO
     decimater.set_observer(observer.get());
   }
   MESHMORPH_REQUIRE(decimater.initialize(), Error, "OpenMesh's Decimater could not be initialized");
+  between_steps();
   if (target < result.input_vertices) decimater.decimate_to(target);
   if ((observer && observer->cancelled()) || decimater.module(recorder).stopped())
     throw CancelledError("simplification was cancelled");

@@ -19,7 +19,8 @@ struct SurfacePoint {
   Eigen::Vector3d bary = Eigen::Vector3d::Zero();
 };
 
-// Locates points in one map, many times: the uniform grid over the faces' bounds is built once.
+// Locates points in one map, many times: the uniform grid over the faces' bounds is built once, when
+// a point is first located without a hint or its walk fails. locate() may be called from many threads.
 class PointLocator {
  public:
   // @param[in] S  #V by 3 map: unit-sphere points, or (u, v, 0) in the disk; must be an embedding
@@ -35,11 +36,15 @@ class PointLocator {
   // The same, starting with a walk across the faces from face `hint` (where a point near q was
   // found): a few faces instead of a cell's list where q is near the hint, the grid otherwise.
   SurfacePoint locate(const Eigen::Vector3d& q, int hint) const;
+  // Builds the grid now rather than at the first point that needs it (a caller that polls for a
+  // cancel can then poll between the two).
+  void build_grid() const { built_grid(); }
 
  private:
   bool walk(const Eigen::Vector3d& q, int from, SurfacePoint& found) const;
 
   struct Grid;
+  const Grid& built_grid() const;  // grid_, its faces listed once
   MatrixX3d S_;
   MatrixX3i F_;
   WarpDomain domain_;

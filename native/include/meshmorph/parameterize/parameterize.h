@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "meshmorph/types.h"
+#include "meshmorph/validate/validate_mesh.h"
 
 namespace meshmorph {
 
@@ -41,6 +42,11 @@ struct Parameterization {
 // false cancels.
 // @throws InvalidMeshError for unsupported meshes or a method of the other domain; CancelledError
 Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method = ParamMethod::kDefault,
+                              const std::function<bool()>& keep_going = {});
+
+// The same for a mesh the caller has validated already (morph does, once per input): `mesh` is its
+// validate_mesh report, and the mesh is not checked again.
+Parameterization parameterize(const VerticesRef& V, const FacesRef& F, const MeshReport& mesh, ParamMethod method,
                               const std::function<bool()>& keep_going = {});
 
 }  // namespace meshmorph

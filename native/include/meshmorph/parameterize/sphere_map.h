@@ -23,6 +23,7 @@ struct SphereMapOptions {
   int relaxation_sweeps = 10;           // fold-free mean-value relaxation after the last split (AD: cow 0.53 -> 0.37, man 0.57 -> 0.40)
   bool allow_folds = false;             // return a folded map with its counts instead of throwing (baselines)
   std::function<bool()> keep_going;     // polled in every long loop; returning false cancels (CancelledError)
+  bool validated = false;               // the caller found the mesh closed and supported: not checked again
 };
 
 struct SphereMap {

@@ -27,6 +27,9 @@ struct SimplifyOptions {
   double max_normal_deviation_degrees = 90.0;
   // Called now and then with the fraction done; returning false cancels (CancelledError).
   std::function<bool(double)> progress;
+  // The caller has validated this mesh (validate_mesh: supported) and it is not checked again: at
+  // 150,000 vertices a check takes a few tenths of a second, and a morph made four of each input.
+  bool validated = false;
 };
 
 struct SimplifyResult {
