@@ -56,9 +56,17 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
     check();
   }
   std::vector<SurfacePoint> at(ni);
-  for_each_until_cancelled(ni, keep_going, [&](std::size_t j) {
-    if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) return;
-    at[j] = locator.locate(input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose()), in_T[j]);
+  // A vertex located for the first time walks from where the one before it was found (vertices in
+  // a row are often neighbours; the grid's cells are crowded where a map squeezes much surface).
+  for_blocks_until_cancelled(ni, keep_going, [&](std::size_t begin, std::size_t end, const std::function<void()>& poll) {
+    int previous = -1;
+    for (std::size_t j = begin; j < end; ++j) {
+      if (((j - begin) & 63) == 0) poll();
+      if (in_T[j] >= 0 && !dirty[static_cast<std::size_t>(in_T[j])]) continue;
+      const Vec3 q = input.from_map(input.S().row(static_cast<Eigen::Index>(j)).transpose());
+      at[j] = locator.locate(q, in_T[j] >= 0 ? in_T[j] : previous);
+      previous = at[j].face;
+    }
   });
   check();
   for (std::size_t j = 0; j < ni; ++j) {
@@ -186,12 +194,19 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
   return n.dot(input.normal(p.face)) < 0;
 }
 
-void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body) {
+void for_blocks_until_cancelled(std::size_t n, const KeepGoing& keep_going, const Block& block) {
   const detail::CancelCheck cancel(keep_going, "correspondence");
+  const std::function<void()> poll = [&cancel] { cancel(); };
   // A block that throws leaves the other to end at its own next poll (parallel_blocks waits for it).
-  detail::parallel_for(n, [&](std::size_t i) {
-    if ((i & 63) == 0) cancel();
-    body(i);
+  detail::parallel_blocks(n, [&](std::size_t begin, std::size_t end) { block(begin, end, poll); });
+}
+
+void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body) {
+  for_blocks_until_cancelled(n, keep_going, [&](std::size_t begin, std::size_t end, const std::function<void()>& poll) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (((i - begin) & 63) == 0) poll();
+      body(i);
+    }
   });
 }
 
@@ -200,10 +215,17 @@ void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input
   const std::size_t n = static_cast<std::size_t>(T.vertices()), known = l.x.size();
   l.on.resize(n);
   l.x.resize(n);
-  for_each_until_cancelled(n - std::min(n, known), keep_going, [&](std::size_t k) {
-    const std::size_t i = known + k;
-    l.on[i] = input.locate(E[i], l.on[i].face);
-    l.x[i] = input.lift(l.on[i]);
+  // Without a face to start from, a vertex's search starts where the one before it was found.
+  for_blocks_until_cancelled(n - std::min(n, known), keep_going,
+                             [&](std::size_t begin, std::size_t end, const std::function<void()>& poll) {
+    int previous = -1;
+    for (std::size_t k = begin; k < end; ++k) {
+      if (((k - begin) & 63) == 0) poll();
+      const std::size_t i = known + k;
+      l.on[i] = input.locate(E[i], l.on[i].face >= 0 ? l.on[i].face : previous);
+      l.x[i] = input.lift(l.on[i]);
+      previous = l.on[i].face;
+    }
   });
 }
 

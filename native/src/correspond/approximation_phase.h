@@ -21,6 +21,10 @@ namespace meshmorph::correspond {
 // Runs body(i) for i in [0, n) on the machine's cores, polling keep_going (detail::CancelCheck) so that
 // a cancel need not wait for a long loop over all of T to end; throws CancelledError.
 void for_each_until_cancelled(std::size_t n, const KeepGoing& keep_going, const std::function<void(std::size_t)>& body);
+// The same by contiguous blocks, one per core (a block can carry state from one index to the next,
+// e.g. the face the point before was found in): block(begin, end, poll), poll() now and then.
+using Block = std::function<void(std::size_t begin, std::size_t end, const std::function<void()>& poll)>;
+void for_blocks_until_cancelled(std::size_t n, const KeepGoing& keep_going, const Block& block);
 
 // Where T's vertices lie on one input: a surface point and its 3D position each.
 struct Lifting {
