@@ -69,6 +69,9 @@ TEST(CommonTriangulation, OnePairOnIdenticalInputsIsTheIdentityToo) {
   const MorphResult r = common_morph(ico, ico, {{17, 17, "a"}});
   expect_certified(r);
   EXPECT_LT(measure_fidelity(r.target, r.F, ico.V, ico.F).hausdorff_percent, 1e-4);
+  // The map between the domains is a rotation: nothing for the distortion phase to relax (a Newton step
+  // there costs seconds on a 150,000-vertex map and changes nothing).
+  EXPECT_EQ(r.report["correspondence"]["distortion"]["iterations"].get<int>(), 0);
 }
 
 TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {
