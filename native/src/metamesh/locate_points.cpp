@@ -191,6 +191,9 @@ std::vector<SurfacePoint> locate_points(const VerticesRef& S, const FacesRef& F,
                                         WarpDomain domain, const std::function<bool()>& keep_going) {
   const detail::CancelCheck cancel(keep_going, "metamesh");
   const PointLocator locator(S, F, domain);
+  cancel();
+  locator.build_grid();  // here, between polls, rather than inside a block while the others wait for it
+  cancel();
   std::vector<SurfacePoint> out(static_cast<std::size_t>(Q.rows()));
   // Each block walks from the face of the point before: points in a row are often neighbours.
   detail::parallel_blocks(out.size(), [&](std::size_t begin, std::size_t end) {
