@@ -4,7 +4,7 @@
 # headless Blender through the add-on itself (tools/demo_scene.py: import, scale to one size, UVs and
 # painted textures, pairs on the source, meshmorph.bake with ARAP in-betweens and
 # meshmorph.stage_previews), which saves a .blend with the baked morph and renders (EEVEE, Workbench
-# for the maps) a contact sheet of the textured inputs, the aligned sphere maps and the baked result at
+# for the maps) a contact sheet of the textured inputs, the common triangulation in both sphere maps and the baked result at
 # t = 0, .25, .5, .75, 1.
 #
 # MESHMORPH_NO_BUILD=1 skips setup and build and uses what build/ and addon/meshmorph/ already hold.

@@ -10,8 +10,8 @@ property, frames 1-61; the inputs' UVs and a material that cross-fades their tex
 property) and meshmorph.stage_previews the stages. The .blend is saved with the inputs hidden and
 EEVEE as the render engine, so that opening it and pressing play or render shows the morph.
 
-The picture is a contact sheet of renders: top row the textured source (EEVEE), both aligned sphere
-maps with the pairs marked (Workbench, object colours), the textured target (EEVEE); bottom row the
+The picture is a contact sheet of renders: top row the textured source (EEVEE), the bake method's third
+stage of both sphere maps (the common triangulation; the aligned maps for the thesis) with the pairs marked (Workbench, object colours), the textured target (EEVEE); bottom row the
 baked result itself (EEVEE) where the morph control Blender evaluates is t = 0, .25, .5, .75, 1
 (found by bisection over the frames, since the keys ease in and out), labelled with t and the frame.
 
@@ -275,7 +275,10 @@ def main():
     with tempfile.TemporaryDirectory() as folder:
         tiles = pathlib.Path(folder)
         top = [render_tile(scene, camera, [source], tiles / "source.png", eevee)]
-        for name in (f"{source.name} aligned", f"{target.name} aligned"):
+        # The third stage of each input by the bake's method: the aligned map (thesis) or the common
+        # triangulation in that input's domain (common, the default).
+        third = "triangulation" if f"{source.name} triangulation" in stages.objects else "aligned"
+        for name in (f"{source.name} {third}", f"{target.name} {third}"):
             preview = stages.objects[name]
             top.append(render_tile(scene, camera, [preview, stages.objects[f"{name} pairs"]], tiles / f"{name}.png"))
         top.append(render_tile(scene, camera, [target], tiles / "target.png", eevee))

@@ -45,9 +45,7 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
     if (dirty[f]) worst[f] = WorstPoint{};
   // The input's vertices inside T's faces.
   const PointLocator locator(rows_of(E), rows_of(T.faces), T.sphere ? WarpDomain::kSphere : WarpDomain::kDisk);
-  const auto check = [&keep_going] {
-    if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
-  };
+  const auto check = [&keep_going] { check_cancel(keep_going); };
   check();
   const std::size_t ni = static_cast<std::size_t>(input.S().rows());
   in_T.resize(ni, -1);
@@ -248,9 +246,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
   // a second, a round more than a second.
-  const auto check = [&keep_going] {
-    if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
-  };
+  const auto check = [&keep_going] { check_cancel(keep_going); };
   for (;;) {
     check();
     lift(T, T.a, source, on_source, keep_going);
@@ -333,7 +329,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     std::size_t done = 0;
     for (const auto& [ratio, f] : over) {
       if (T.vertices() >= max_vertices) break;
-      if (++done % 1024 == 0 && keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+      if (++done % 1024 == 0) check();
       if (touched[f]) continue;  // changed by a split before in this round: measured again next round
       const bool on_target_side = target_side[f];
       const bool tolerance_over = ratio < 0;

@@ -161,9 +161,7 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
       T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
       report.vertex_cap, on_source, on_target, options.keep_going,
       {options.insert_worst_points, options.flips});
-  const auto check = [&options] {
-    if (options.keep_going && !options.keep_going()) throw CancelledError("the morph was cancelled");
-  };
+  const auto check = [&options] { correspond::check_cancel(options.keep_going); };
   check();
   report.approximation.source_max_error /= source_unit;
   report.approximation.max_error_percent /= target_unit;

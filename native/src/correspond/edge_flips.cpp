@@ -6,7 +6,6 @@
 #include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "detail/triangle_angles.h"
-#include "meshmorph/error.h"
 
 namespace meshmorph::correspond {
 namespace {
@@ -54,7 +53,7 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
   constexpr double kWorthFlipping = 0.1, kBetterBy = 0.7, kSmallestAngle = 5 * M_PI / 180,
                    kSmallestSurfaceAngle = 1 * M_PI / 180;
   EdgeFaces edges(T.faces);
-  if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+  check_cancel(keep_going);
   std::vector<long long> keys;
   for (std::size_t f = 0; f < T.faces.size(); ++f)
     if (near.empty() || near[f])

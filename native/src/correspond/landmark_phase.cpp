@@ -22,10 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-void check_cancel(const KeepGoing& keep_going) {
-  if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
-}
-
 double largest_gap(const CommonMesh& T, const std::vector<Landmark>& landmarks) {
   double gap = 0;
   for (const Landmark& l : landmarks)
@@ -207,6 +203,10 @@ int split_around(CommonMesh& T, int vertex) {
 }
 
 }  // namespace
+
+void check_cancel(const KeepGoing& keep_going) {
+  if (keep_going && !keep_going()) throw CancelledError("the morph was cancelled");
+}
 
 PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, const std::vector<std::string>& names,
                            const KeepGoing& keep_going) {

@@ -21,6 +21,10 @@ struct Landmark {
 
 // Called inside the loops; returning false cancels (CancelledError).
 using KeepGoing = std::function<bool()>;
+// Throws CancelledError where keep_going is given and says stop: the one check of the correspondence's
+// loops and steps (the per-element loops poll through detail::CancelCheck instead, see
+// for_each_until_cancelled).
+void check_cancel(const KeepGoing& keep_going);
 
 // Phase 1. Moves T.b until every landmark is exactly at its goal: at once where the landmark cage's map
 // (landmark_cage.h) folds no face of T, else in increments: each proposes a smooth
