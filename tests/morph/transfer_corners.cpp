@@ -201,6 +201,82 @@ TEST(TransferCorners, IdentityMorphOfASeamedSphereReproducesItsUvs) {
   }
 }
 
+// The square [-1, 1] x [0, 1] in the plane z = 0 as a 2n x n grid, cut along x = 0 into two UV
+// islands the way Smart UV Project lays the sides of a cube's edge: the left one as it is, the right
+// one mirrored in u and v and stacked above it with a `gap`, so the cut's two images lie on one line,
+// end to end, and a point of the cut near y = 1 is only a small jump from its twin.
+struct MirroredIslands {
+  MatrixX3d V;
+  MatrixX3i F;
+  CornerValues uv;
+};
+
+MirroredIslands mirrored_islands(int n, double gap) {
+  MirroredIslands m;
+  const int columns = 2 * n + 1;
+  m.V.resize(columns * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i < columns; ++i) m.V.row(j * columns + i) << -1.0 + double(i) / n, double(j) / n, 0.0;
+  m.F.resize(4 * n * n, 3);
+  m.uv.resize(3 * m.F.rows(), 2);
+  Eigen::Index f = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < 2 * n; ++i) {
+      const int a = j * columns + i, b = a + 1, c = a + columns + 1, d = a + columns;
+      for (const std::array<int, 3>& face : {std::array<int, 3>{a, b, c}, std::array<int, 3>{a, c, d}}) {
+        m.F.row(f) << face[0], face[1], face[2];
+        for (int k = 0; k < 3; ++k) {
+          const double x = m.V(face[k], 0), y = m.V(face[k], 1);
+          if (i < n)
+            m.uv.row(3 * f + k) << x, y;
+          else
+            m.uv.row(3 * f + k) << -x, 2 + gap - y;
+        }
+        ++f;
+      }
+    }
+  return m;
+}
+
+// The face of the planar grid that holds (x, y), with its barycentric coordinates.
+SurfacePoint on_grid(const MirroredIslands& m, double x, double y) {
+  for (Eigen::Index f = 0; f < m.F.rows(); ++f) {
+    const Eigen::Vector2d a = m.V.row(m.F(f, 0)).head<2>(), b = m.V.row(m.F(f, 1)).head<2>(),
+                          c = m.V.row(m.F(f, 2)).head<2>();
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    const Eigen::Vector2d p(x, y);
+    const double wb = ((p - a).x() * (c - a).y() - (p - a).y() * (c - a).x()) / area,
+                 wc = ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x()) / area;
+    if (wb >= 0 && wc >= 0 && wb + wc <= 1) return {static_cast<int>(f), Eigen::Vector3d(1 - wb - wc, wb, wc)};
+  }
+  return {};
+}
+
+TEST(TransferCorners, AFaceJustOverAMirroredSeamStaysInOneIsland) {
+  // The cut's twin points near y = 1 are 2 (1 - y) + gap apart in v: under half a grid edge (0.05)
+  // for y > 0.98, so only the distance from the reference face's chart tells it is a seam.
+  const MirroredIslands m = mirrored_islands(10, 0.008);
+  // One small metamesh face, mostly left of the cut, one corner a hair over it.
+  const std::vector<SurfacePoint> on = {on_grid(m, -0.006, 0.984), on_grid(m, 1e-5, 0.992), on_grid(m, -0.006, 0.992)};
+  for (const SurfacePoint& p : on) ASSERT_GE(p.face, 0);
+  const MatrixX3i M = (MatrixX3i(1, 3) << 0, 1, 2).finished();
+  const CornerTransfer t = transfer_corners(m.V, m.F, m.uv, M, on);
+  EXPECT_EQ(t.charts, 2);
+  // In the left island the face's UVs are its positions: UV edges as long as its 3D edges.
+  double uv_edge = 0, edge = 0;
+  for (int j = 0; j < 3; ++j) {
+    uv_edge = std::max(uv_edge, (t.values.row(j) - t.values.row((j + 1) % 3)).norm());
+    edge = std::max(edge, (interpolate_positions(m.V, m.F, {on[j]}) - interpolate_positions(m.V, m.F, {on[(j + 1) % 3]}))
+                              .norm());
+  }
+  const double naive_edge = (naive(m.F, m.uv, M, on).row(1) - naive(m.F, m.uv, M, on).row(2)).norm();
+  std::printf("mirrored islands: UV edge %.4f per 3D edge %.4f (the corner over the cut in its own island: %.4f)\n",
+              uv_edge, edge, naive_edge);
+  EXPECT_EQ(t.straddling_faces, 1u);
+  EXPECT_LT(uv_edge, 1.01 * edge);
+  EXPECT_GT(naive_edge, 2 * edge);  // the corner's own island is where the check bites
+}
+
 TEST(TransferCorners, WrongSizesAreOneClearError) {
   const UvCube c = uv_cube();
   std::vector<SurfacePoint> on(8, SurfacePoint{0, Eigen::Vector3d(1, 0, 0)});

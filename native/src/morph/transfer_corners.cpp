@@ -129,24 +129,31 @@ class Transfer {
 
   // Point p (on face `at`) in the values of face r's chart: its own face's where that continues r, else
   // the affine extension of the nearest face that does. A face the walk did not reach still gives its
-  // own value when that lies within half the walked faces' largest edge of values from the extension:
-  // no seam parts them, only curvature (a seam jumps to another part of the atlas).
+  // own value when that lies close to the extension: no seam parts them, only curvature, whose error
+  // grows with p's distance from the chart (about the values' rate per unit length times it). Close:
+  // within twice that, and never more than half the walked faces' largest edge of values. A seam
+  // jumps by an amount that does not shrink with the distance: Smart UV Project lays the two sides of
+  // a cube's edge as mirrored islands a margin apart, so a point just over that edge is a small jump
+  // away, yet a face spanning it would take in both islands and the gap.
   Eigen::RowVectorXd in_chart(const SurfacePoint& at, const Vec3& p, const std::vector<int>& chart,
                               bool& extended) const {
     extended = false;
     const Eigen::RowVectorXd own = value(at.face, at.bary);
     if (std::find(chart.begin(), chart.end(), at.face) != chart.end()) return own;
     int best = chart.front();
-    double least = std::numeric_limits<double>::infinity(), scale = 0;
+    double least = std::numeric_limits<double>::infinity(), scale = 0, rate = 0;
     for (int f : chart) {
       const double d = distance(f, p);
       if (d < least) least = d, best = f;
-      for (int j = 0; j < 3; ++j)
-        scale = std::max(scale, (A_.row(3 * f + j) - A_.row(3 * f + (j + 1) % 3)).cwiseAbs().maxCoeff());
+      for (int j = 0; j < 3; ++j) {
+        const double span = (A_.row(3 * f + j) - A_.row(3 * f + (j + 1) % 3)).cwiseAbs().maxCoeff();
+        scale = std::max(scale, span);
+        rate = std::max(rate, span / std::max((corner(f, j) - corner(f, (j + 1) % 3)).norm(), 1e-300));
+      }
     }
     const Eigen::RowVectorXd extension =
         value(best, detail::plane_barycentric(corner(best, 0), corner(best, 1), corner(best, 2), p));
-    if ((own - extension).cwiseAbs().maxCoeff() <= 0.5 * scale) return own;
+    if ((own - extension).cwiseAbs().maxCoeff() <= std::min(0.5 * scale, 2 * rate * least)) return own;
     extended = true;
     return extension;
   }

@@ -28,7 +28,8 @@ struct CornerTransfer {
 // to, and all three corners are expressed in that face's chart, walked locally (two steps across
 // edges that are no seam, so a seam inside one UV island counts too): a corner on a face reached takes
 // that face's interpolated value, any other the affine extension of the nearest face reached, unless
-// its own face's value is within half an input edge's span of that (curvature, not a seam). So a
+// its own face's value is as close to that as curvature could put it over its distance from the faces
+// reached (and within half an input edge's span): curvature, not a seam. So a
 // metamesh face across a seam keeps a triangle of one chart instead of one stretched across the atlas.
 // @param[in] V, F   the input mesh (the faces given to morph())
 // @param[in] A      3 #F by k values per input corner
