@@ -22,6 +22,14 @@ def fresh_file():
     bpy.ops.wm.read_homefile(use_empty=True)
 
 
+def select_only(obj):
+    """obj selected and active, nothing else selected (what edit-mode operators act on)."""
+    for other in bpy.context.view_layer.objects:
+        other.select_set(False)
+    obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+
+
 def set_up_pairs(source, target, pairs, repair="SAFE"):
     """The scene's morph settings: source, target, repair level, object space, and (source vertex,
     target vertex, name) pairs."""

@@ -502,6 +502,36 @@ def test_common_method_bakes_blender_primitives():
     assert (fingerprint(cube), fingerprint(sphere)) == inputs
 
 
+def test_the_same_meshes_with_their_faces_in_another_order_bake_the_same():
+    # Blender's operators can hand over the same polygons in another order from one run to the next
+    # (the UV sphere primitive does): the bake must not depend on it.
+    bpy.ops.mesh.primitive_cube_add()
+    cube = bpy.context.active_object
+    bpy.ops.mesh.primitive_uv_sphere_add(location=(4, 0, 0))
+    sphere = bpy.context.active_object
+    set_up(cube, sphere, [(0, 0, "top"), (6, 31, "side")], space="OBJECT")
+    settings = bpy.context.scene.meshmorph
+    settings.method = "COMMON"
+    shapes = []
+    for turn in range(2):
+        if turn:
+            for obj in (cube, sphere):
+                before = sorted(tuple(sorted(p.vertices)) for p in obj.data.polygons)
+                support.select_only(obj)
+                bpy.ops.object.mode_set(mode="EDIT")
+                bpy.ops.mesh.select_all(action="SELECT")
+                bpy.ops.mesh.sort_elements(type="RANDOMIZE", elements={"FACE"}, seed=7)
+                bpy.ops.object.mode_set(mode="OBJECT")
+                assert sorted(tuple(sorted(p.vertices)) for p in obj.data.polygons) == before
+        obj, _, result = bake.bake(bpy.context)
+        keys = obj.data.shape_keys.key_blocks
+        shapes.append((coordinates(keys["Basis"]), coordinates(keys["Target"]), np.array(result["faces"])))
+        bpy.data.objects.remove(obj)
+    first, second = shapes
+    assert all(a.shape == b.shape and np.array_equal(a, b) for a, b in zip(first, second)), \
+        [(a.shape, b.shape) for a, b in zip(first, second)]
+
+
 def test_registers_the_bake_panel_only_under_the_main_panel():
     assert hasattr(bpy.ops.meshmorph, "bake") and hasattr(bpy.ops.meshmorph, "stage_previews")
     assert hasattr(bpy.types, "MESHMORPH_PT_bake") == hasattr(bpy.types, "MESHMORPH_PT_main")

@@ -35,15 +35,8 @@ RESOLUTION = 160
 MAX_MEAN_DIFFERENCE = 0.06
 
 
-def _select_only(obj):
-    for other in bpy.context.view_layer.objects:
-        other.select_set(False)
-    obj.select_set(True)
-    bpy.context.view_layer.objects.active = obj
-
-
 def smart_unwrap(obj):
-    _select_only(obj)
+    support.select_only(obj)
     bpy.ops.object.mode_set(mode="EDIT")
     bpy.ops.mesh.select_all(action="SELECT")
     bpy.ops.uv.smart_project(island_margin=0.02)
@@ -68,7 +61,7 @@ def sphere_and_cube(uv=True, textured=True):
     sphere = bpy.context.active_object
     bpy.ops.mesh.primitive_cube_add(size=1.6)
     cube = bpy.context.active_object
-    _select_only(cube)
+    support.select_only(cube)
     bpy.ops.object.mode_set(mode="EDIT")
     bpy.ops.mesh.select_all(action="SELECT")
     bpy.ops.mesh.subdivide(number_cuts=8)

@@ -1,13 +1,15 @@
 """What a mesh carries besides its shape, per triangle corner: UV maps, colour attributes, material
 indices and flat or smooth shading; read from an input's Blender mesh and written onto the result.
 
-Corners are in the order of mesh_data.mesh_arrays' triangles (Blender's loop triangles): row 3 f + j
+Corners are in the order of mesh_data.mesh_arrays' triangles (mesh_data.loop_triangles): row 3 f + j
 is corner j of triangle f, so the library can carry them onto the metamesh (api.transfer_corners).
 """
 
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from .mesh_data import loop_triangles
 
 MAX_UV_MAPS = 8  # Blender's limit per mesh
 
@@ -32,12 +34,8 @@ class Surface:
 
 def read_surface(obj, mesh):
     """The Surface of mesh (obj's own data, or its evaluated mesh with the same triangles)."""
-    mesh.calc_loop_triangles()
-    count = len(mesh.loop_triangles)
-    loops = np.empty(count * 3, dtype=np.int32)
-    mesh.loop_triangles.foreach_get("loops", loops)
-    polygon = np.empty(count, dtype=np.int32)
-    mesh.loop_triangles.foreach_get("polygon_index", polygon)
+    _, loops, polygon = loop_triangles(mesh)
+    loops = loops.ravel()
     surface = Surface()
     for layer in mesh.uv_layers:
         uv = np.empty(len(mesh.loops) * 2, dtype=np.float64)
