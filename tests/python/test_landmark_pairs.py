@@ -18,14 +18,11 @@ CLI = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
 PAIRS = sorted((ROOT / "examples" / "pairs").glob("*.json"))
 
 # name -> the one-line message seen on 2026-12-16 (the CLI of main at 0d28412)
-# The two dino ones have the dino as target; the same sets with the dino as source succeed (dino -> camel,
-# dino -> armadillo). man_bull is refused by the landmark order check, though the renders show left = left on both
-# (the bull's front hooves stretch forward past its lowered muzzle, the man's hands hang at his hips).
+# man_bull is refused by the landmark order check, though the renders show left = left on both (the bull's
+# front hooves stretch forward past its lowered muzzle, the man's hands hang at his hips). camel_dino and
+# armadillo_dino (dino as target) were refused by the landmark phase until its barrier measured spherical
+# faces in their tangent planes (see correspond/barrier_newton.cpp).
 KNOWN_FAILING = {
-    "armadillo_dino": "the feature pairs ... could not be brought together without folding the map "
-                      "(283 steps, 1610 edge splits)",
-    "camel_dino": "the feature pairs ... could not be brought together without folding the map "
-                  "(280 steps, 1858 edge splits)",
     "man_bull": "the feature pairs are inconsistent: 'front left foot' is in the opposite turning order among the "
                 "other landmarks on the target (7 of 30 landmark triples reversed; left and right swapped?)",
 }

@@ -4,6 +4,7 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -53,6 +54,21 @@ Mat6 project_positive(const Mat6& H) {
   return eig.eigenvectors() * lambda.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+// On the sphere a face is measured in the plane touching the sphere at the centre c of its corners,
+// where they land by central projection p / (p . c): great circles become straight lines there, so
+// the face's area there falls to zero exactly when its orientation test does (the chords' triangle
+// keeps an area when the three corners reach one great circle, and would let a step fold a large face
+// at a finite energy). The disk's faces are their own.
+Vec3 face_centre(const Vec3& p, const Vec3& q, const Vec3& r) { return (p + q + r).normalized(); }
+
+// The central projection of p onto the plane touching the sphere at c, and its Jacobian (I - p' c^T) / (p . c).
+Vec3 onto_tangent_plane(const Vec3& p, const Vec3& c, Eigen::Matrix3d* jacobian = nullptr) {
+  const double along = p.dot(c);
+  const Vec3 projected = p / along;
+  if (jacobian) *jacobian = (Eigen::Matrix3d::Identity() - projected * c.transpose()) / along;
+  return projected;
+}
+
 }  // namespace
 
 struct BarrierNewton::Solver {
@@ -75,15 +91,35 @@ BarrierNewton::BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& refer
       unknowns_ += dofs_[i];
     }
   references_.reserve(T.faces.size());
+  sphere_ = T.sphere;
   for (const Face& f : T.faces) {
-    references_.push_back(make_reference(reference[f[0]], reference[f[1]], reference[f[2]]));
+    const Vec3 &p = reference[f[0]], &q = reference[f[1]], &r = reference[f[2]];
+    if (sphere_) {
+      const Vec3 c = face_centre(p, q, r);
+      references_.push_back(make_reference(onto_tangent_plane(p, c), onto_tangent_plane(q, c), onto_tangent_plane(r, c)));
+    } else {
+      references_.push_back(make_reference(p, q, r));
+    }
     reference_area_ += references_.back().area;
   }
+}
+
+double BarrierNewton::face_energy(std::size_t f, const Face& face, const std::vector<Vec3>& b, const Vec3* centre) const {
+  const Vec3 &p = b[face[0]], &q = b[face[1]], &r = b[face[2]];
+  if (!sphere_) return symmetric_dirichlet(references_[f], p, q, r);
+  const Vec3 c = centre ? *centre : face_centre(p, q, r);
+  if (!(p.dot(c) > 0 && q.dot(c) > 0 && r.dot(c) > 0)) return std::numeric_limits<double>::infinity();
+  return symmetric_dirichlet(references_[f], onto_tangent_plane(p, c), onto_tangent_plane(q, c), onto_tangent_plane(r, c));
 }
 
 BarrierNewton::~BarrierNewton() = default;
 
 double BarrierNewton::energy(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls) const {
+  return energy_with(T, b, pulls, nullptr);
+}
+
+double BarrierNewton::energy_with(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls,
+                                  const std::vector<Vec3>* centres) const {
   // Faces are summed in blocks of a fixed size, so the total does not depend on the thread count.
   constexpr std::size_t kBlock = 4096;
   const std::size_t m = T.faces.size(), blocks = (m + kBlock - 1) / kBlock;
@@ -91,8 +127,7 @@ double BarrierNewton::energy(const CommonMesh& T, const std::vector<Vec3>& b, co
   detail::parallel_for(blocks, [&](std::size_t k) {
     double sum = 0;
     for (std::size_t f = k * kBlock; f < std::min(m, (k + 1) * kBlock); ++f) {
-      const Face& face = T.faces[f];
-      sum += symmetric_dirichlet(references_[f], b[face[0]], b[face[1]], b[face[2]]);
+      sum += face_energy(f, T.faces[f], b, centres ? &(*centres)[f] : nullptr);
     }
     partial[k] = sum;
   });
@@ -111,18 +146,33 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
   const std::size_t m = T.faces.size();
   std::vector<Vec6> g_local(m);
   std::vector<Mat6> H_local(m);
+  // The tangent planes stay where they are for this step (and its line search): one energy throughout.
+  std::vector<Vec3> centres;
+  if (sphere_) {
+    centres.resize(m);
+    for (std::size_t f = 0; f < m; ++f)
+      centres[f] = face_centre(T.b[T.faces[f][0]], T.b[T.faces[f][1]], T.b[T.faces[f][2]]);
+  }
   detail::parallel_for(m, [&](std::size_t f) {
     const Face& face = T.faces[f];
     double e = 0;
     Eigen::Matrix<double, 9, 1> g9;
     Eigen::Matrix<double, 9, 9> H9;
-    if (!symmetric_dirichlet(references_[f], T.b[face[0]], T.b[face[1]], T.b[face[2]], e, g9, H9)) {
+    std::array<Vec3, 3> corner;
+    std::array<Eigen::Matrix3d, 3> P;
+    for (int c = 0; c < 3; ++c) {
+      P[c].setIdentity();
+      corner[c] = sphere_ ? onto_tangent_plane(T.b[face[c]], centres[f], &P[c]) : T.b[face[c]];
+    }
+    if (!symmetric_dirichlet(references_[f], corner[0], corner[1], corner[2], e, g9, H9)) {
       g_local[f].setZero();
       H_local[f].setZero();
       return;
     }
+    // The chain through the projection; its own second derivative is left out (the Hessian is made
+    // positive below, and the line search judges every step).
     Eigen::Matrix<double, 9, 6> J = Eigen::Matrix<double, 9, 6>::Zero();
-    for (int c = 0; c < 3; ++c) J.block<3, 2>(3 * c, 2 * c) = U[face[c]];
+    for (int c = 0; c < 3; ++c) J.block<3, 2>(3 * c, 2 * c) = P[c] * U[face[c]];
     g_local[f] = J.transpose() * g9;
     H_local[f] = project_positive(J.transpose() * H9 * J);
   });
@@ -166,7 +216,8 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
   }
   solver_->ldlt.factorize(H);
   NewtonStep result;
-  result.energy_before = energy(T, T.b, pulls);
+  const std::vector<Vec3>* fixed = sphere_ ? &centres : nullptr;
+  result.energy_before = energy_with(T, T.b, pulls, fixed);
   result.energy_after = result.energy_before;
   if (solver_->ldlt.info() != Eigen::Success) return result;
   const Eigen::VectorXd d = solver_->ldlt.solve(-g);
@@ -184,7 +235,7 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
     if (!all_positive(T, trial)) {
       continue;
     }
-    const double e = energy(T, trial, pulls);
+    const double e = energy_with(T, trial, pulls, fixed);
     if (e <= result.energy_before + 1e-4 * alpha * slope) {
       T.b.swap(trial);
       result.energy_after = e;

@@ -44,6 +44,12 @@ class BarrierNewton {
   double reference_area() const { return reference_area_; }
 
  private:
+  // One face's energy; on the sphere measured in its tangent plane at `centre` (its corners' own when null).
+  double face_energy(std::size_t f, const Face& face, const std::vector<Vec3>& b, const Vec3* centre) const;
+  double energy_with(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls,
+                     const std::vector<Vec3>* centres) const;
+
+  bool sphere_ = false;
   std::vector<int> dof_;    // first unknown of each vertex, -1 for a vertex that holds still
   std::vector<char> dofs_;  // 0, 1 (rim) or 2 unknowns per vertex
   int unknowns_ = 0;
