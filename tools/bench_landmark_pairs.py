@@ -46,7 +46,8 @@ def measure(tool, obj, mesh):
     p, _ = run([tool, obj, mesh, "--json"])
     if p.returncode != 0:
         return None
-    return json.loads(p.stdout)["fidelity"]
+    measured = json.loads(p.stdout)
+    return dict(measured["fidelity"], self_intersections=measured["self_intersections"])
 
 
 def bench_pair(path, args):
@@ -80,8 +81,10 @@ def bench_pair(path, args):
 
 def fmt_end(f):
     if f is None:
-        return "-", "-", "-"
-    return f'{f["hausdorff_percent"]:.3f}', f'{f["mean_percent"]:.4f}', f'{f["facing_against"]:,}'
+        return "-", "-", "-", "-"
+    crossing = f["self_intersections"]
+    return (f'{f["hausdorff_percent"]:.3f}', f'{f["mean_percent"]:.4f}', f'{f["facing_against"]:,}',
+            f'{crossing["metamesh"]:,} ({crossing["input"]:,})')
 
 
 def main():
@@ -97,19 +100,19 @@ def main():
     print(f"load at start: {os.getloadavg()[0]:.2f}", file=sys.stderr)
     rows = []
     print("| pair | pairs | common | s | N_mm | N_mm / (N_s+N_t) | fold-free | landmark error | H t=0 % | mean t=0 % "
-          "| against t=0 | H t=1 % | mean t=1 % | against t=1 | thesis | thesis s |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| against t=0 | crossing t=0 (input) | H t=1 % | mean t=1 % | against t=1 | crossing t=1 (input) | thesis "
+          "| thesis s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for path in files:
         row = bench_pair(path, args)
         rows.append(row)
         c, t = row["common"], row["thesis"]
         if c["ok"]:
-            h0, m0, a0 = fmt_end(c.get("t0"))
-            h1, m1, a1 = fmt_end(c.get("t1"))
             cells = ["ok", f'{c["seconds"]:.1f}', f'{c["vertices"]:,}', f'{c["ratio"]:.2f}',
-                     "yes" if c["fold_free"] else "NO", f'{c["landmark_error"]:.3g}', h0, m0, a0, h1, m1, a1]
+                     "yes" if c["fold_free"] else "NO", f'{c["landmark_error"]:.3g}',
+                     *fmt_end(c.get("t0")), *fmt_end(c.get("t1"))]
         else:
-            cells = [f'**fails**: {short(c["message"])}', f'{c["seconds"]:.1f}'] + ["-"] * 10
+            cells = [f'**fails**: {short(c["message"])}', f'{c["seconds"]:.1f}'] + ["-"] * 12
         cells += ["ok" if t["ok"] else f'fails: {short(t["message"])}', f'{t["seconds"]:.1f}']
         print(f'| {row["pair"]} | {row["landmarks"]} | ' + " | ".join(cells) + " |", flush=True)
     print(f"load at end: {os.getloadavg()[0]:.2f}", file=sys.stderr)
