@@ -69,6 +69,26 @@ Vec3 onto_tangent_plane(const Vec3& p, const Vec3& c, Eigen::Matrix3d* jacobian 
   return projected;
 }
 
+// A face's corners as its energy sees them: on the sphere in the plane touching it at c (c: their own
+// centre when null), with each projection's Jacobian where asked; in the disk as they are (Jacobians
+// the identity). False where a corner lies on c's far hemisphere (no projection).
+bool measured_corners(bool sphere, const std::array<Vec3, 3>& b, const Vec3* c, std::array<Vec3, 3>& out,
+                      std::array<Eigen::Matrix3d, 3>* jacobians = nullptr) {
+  const Vec3 centre = sphere ? (c ? *c : face_centre(b[0], b[1], b[2])) : Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    if (jacobians) (*jacobians)[k].setIdentity();
+    if (!sphere) {
+      out[k] = b[k];
+      continue;
+    }
+    if (!(b[k].dot(centre) > 0)) return false;
+    out[k] = onto_tangent_plane(b[k], centre, jacobians ? &(*jacobians)[k] : nullptr);
+  }
+  return true;
+}
+
+std::array<Vec3, 3> corners_of(const Face& f, const std::vector<Vec3>& P) { return {P[f[0]], P[f[1]], P[f[2]]}; }
+
 }  // namespace
 
 struct BarrierNewton::Solver {
@@ -93,23 +113,17 @@ BarrierNewton::BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& refer
   references_.reserve(T.faces.size());
   sphere_ = T.sphere;
   for (const Face& f : T.faces) {
-    const Vec3 &p = reference[f[0]], &q = reference[f[1]], &r = reference[f[2]];
-    if (sphere_) {
-      const Vec3 c = face_centre(p, q, r);
-      references_.push_back(make_reference(onto_tangent_plane(p, c), onto_tangent_plane(q, c), onto_tangent_plane(r, c)));
-    } else {
-      references_.push_back(make_reference(p, q, r));
-    }
+    std::array<Vec3, 3> r;
+    measured_corners(sphere_, corners_of(f, reference), nullptr, r);  // about their own centre: always
+    references_.push_back(make_reference(r[0], r[1], r[2]));
     reference_area_ += references_.back().area;
   }
 }
 
 double BarrierNewton::face_energy(std::size_t f, const Face& face, const std::vector<Vec3>& b, const Vec3* centre) const {
-  const Vec3 &p = b[face[0]], &q = b[face[1]], &r = b[face[2]];
-  if (!sphere_) return symmetric_dirichlet(references_[f], p, q, r);
-  const Vec3 c = centre ? *centre : face_centre(p, q, r);
-  if (!(p.dot(c) > 0 && q.dot(c) > 0 && r.dot(c) > 0)) return std::numeric_limits<double>::infinity();
-  return symmetric_dirichlet(references_[f], onto_tangent_plane(p, c), onto_tangent_plane(q, c), onto_tangent_plane(r, c));
+  std::array<Vec3, 3> p;
+  if (!measured_corners(sphere_, corners_of(face, b), centre, p)) return std::numeric_limits<double>::infinity();
+  return symmetric_dirichlet(references_[f], p[0], p[1], p[2]);
 }
 
 BarrierNewton::~BarrierNewton() = default;
@@ -160,11 +174,8 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
     Eigen::Matrix<double, 9, 9> H9;
     std::array<Vec3, 3> corner;
     std::array<Eigen::Matrix3d, 3> P;
-    for (int c = 0; c < 3; ++c) {
-      P[c].setIdentity();
-      corner[c] = sphere_ ? onto_tangent_plane(T.b[face[c]], centres[f], &P[c]) : T.b[face[c]];
-    }
-    if (!symmetric_dirichlet(references_[f], corner[0], corner[1], corner[2], e, g9, H9)) {
+    if (!measured_corners(sphere_, corners_of(face, T.b), sphere_ ? &centres[f] : nullptr, corner, &P) ||
+        !symmetric_dirichlet(references_[f], corner[0], corner[1], corner[2], e, g9, H9)) {
       g_local[f].setZero();
       H_local[f].setZero();
       return;

@@ -1,6 +1,7 @@
 #pragma once
 // Projected Newton on the embedding b of the common triangulation: the symmetric Dirichlet energy of
-// every face's map from its a-triangle to its b-triangle (a barrier against degenerating), plus a
+// every face's map from its a-triangle to its b-triangle (a barrier against degenerating; on the sphere
+// both triangles taken in the plane touching it at their centre, see barrier_newton.cpp), plus a
 // quadratic pull of free landmark vertices toward their goals. Each vertex moves in its tangent
 // plane (sphere: then back onto the sphere; disk: in the plane, rim vertices along the circle), and a
 // step is taken only where every face stays positive by the exact orientation test, so no step
