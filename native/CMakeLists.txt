@@ -64,6 +64,7 @@ add_library(meshmorph_core STATIC
   src/measure/fidelity.cpp
   src/measure/fidelity_json.cpp
   src/interpolate/face_rotations.cpp
+  src/interpolate/smooth_rotations.cpp
   src/interpolate/spd_solver.cpp
   src/interpolate/closed_pieces.cpp
   src/interpolate/shape_interpolation.cpp

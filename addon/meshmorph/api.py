@@ -282,7 +282,7 @@ INTERPOLATION_METHODS = ("arap", "linear")
 
 
 def interpolate(faces, source, target, ts, method: str = "arap", rotation_hint=None,
-                progress: Optional[Progress] = None) -> list:
+                progress: Optional[Progress] = None, rotation_smoothing: Optional[float] = None) -> list:
     """In-betweens of one mesh in two shapes (e.g. morph()'s 'source' and 'target' with its 'faces').
 
     Returns one (N, 3) array per t of ts: exactly source at t = 0 and target at t = 1. 'linear' is
@@ -290,7 +290,9 @@ def interpolate(faces, source, target, ts, method: str = "arap", rotation_hint=N
     and stretch and fits the vertices to them (one factorization, then one solve per t, with the GIL
     released), keeping the centroid on the linear blend. rotation_hint (axis * radians) picks the turn
     for a rigid rotation the two ends cannot tell apart (270 degrees from -90; by default the shorter); progress(fraction) is
-    called during the factorization, and returning False cancels (CancelledError).
+    called during the factorization, and returning False cancels (CancelledError). rotation_smoothing
+    is the length, as a fraction of the source's diagonal, over which the faces' rotations are smoothed
+    before they are interpolated (the library's default, a tenth, when None; 0 takes each face's own).
     """
     if method not in INTERPOLATION_METHODS:
         raise ValueError(f"unknown interpolation method {method!r}; choose one of {', '.join(INTERPOLATION_METHODS)}")
@@ -305,12 +307,14 @@ def interpolate(faces, source, target, ts, method: str = "arap", rotation_hint=N
     hint = None if rotation_hint is None else np.asarray(rotation_hint, dtype=np.float64)
     if hint is not None and hint.shape != (3,):
         raise ValueError(f"rotation_hint must be 3 numbers (axis * angle), not shape {hint.shape}")
+    if rotation_smoothing is not None and not (np.isfinite(rotation_smoothing) and rotation_smoothing >= 0):
+        raise ValueError(f"rotation_smoothing must be a finite length of 0 or more, not {rotation_smoothing!r}")
     if method == "linear":
         return [source.copy() if t == 0 else target.copy() if t == 1 else (1 - t) * source + t * target for t in ts]
-    if hint is None:
-        interpolator = _native.ArapInterpolator(faces, source, target, progress=progress)
-    else:
-        interpolator = _native.ArapInterpolator(faces, source, target, hint, progress)
+    options = {} if rotation_smoothing is None else {"rotation_smoothing": float(rotation_smoothing)}
+    if hint is not None:
+        options["rotation_hint"] = hint
+    interpolator = _native.ArapInterpolator(faces, source, target, progress=progress, **options)
     return [interpolator.at(t) for t in ts]
 
 

@@ -20,11 +20,13 @@ void bind_interpolate(py::module_& m) {
                                "As-rigid-as-possible in-betweens of one mesh in two shapes: factorized once, "
                                "at(t) per frame.")
       .def(py::init([](const FacesRef& F, const VerticesRef& source, const VerticesRef& target,
-                       const Eigen::Vector3d& rotation_hint, py::object progress, bool keep_blended_volume) {
+                       const Eigen::Vector3d& rotation_hint, py::object progress, bool keep_blended_volume,
+                       double rotation_smoothing) {
              PythonProgress relay(std::move(progress));
              ArapInterpolationOptions options;
              options.rotation_hint = rotation_hint;
              options.keep_blended_volume = keep_blended_volume;
+             options.rotation_smoothing = rotation_smoothing;
              options.progress = relay.as_function<>();
              try {
                py::gil_scoped_release release;
@@ -37,7 +39,8 @@ void bind_interpolate(py::module_& m) {
            py::arg("F"), py::arg("source"), py::arg("target"),
            py::arg("rotation_hint") = ArapInterpolationOptions{}.rotation_hint, py::arg("progress") = py::none(),
            // Last, so that callers passing (F, source, target, hint, progress) by position keep working.
-           py::arg("keep_blended_volume") = ArapInterpolationOptions{}.keep_blended_volume)
+           py::arg("keep_blended_volume") = ArapInterpolationOptions{}.keep_blended_volume,
+           py::arg("rotation_smoothing") = ArapInterpolationOptions{}.rotation_smoothing)
       .def("at", &ArapInterpolator::at, py::arg("t"), py::call_guard<py::gil_scoped_release>(),
            "#V by 3 positions at t (the inputs themselves at 0 and 1).")
       .def_property_readonly("solver", &ArapInterpolator::solver)

@@ -2,7 +2,8 @@
 // rigid turns (by 90 and, with the hint, by 270 degrees) stay rigid; a twist past 180 degrees along a
 // bar is followed without a flip; a uniform scale stays a scale; every closed piece's volume follows the
 // blend of its end volumes (open ones are left as solved); zero-area faces give no NaN; open meshes work
-// and every piece's centroid follows the blend of its end centroids.
+// and every piece's centroid follows the blend of its end centroids; a rough target's per-face
+// rotations are smoothed into the turn.
 
 #include "meshmorph/interpolate/shape_interpolation.h"
 
@@ -11,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -267,6 +269,32 @@ TEST(ArapInterpolator, RealMeshStretchedAndTurnedKeepsTheBlendedVolume) {
   EXPECT_EQ(arap.at(1.0), target);
 }
 
+TEST(ArapInterpolator, ARoughTargetTurnedRigidlyIsTurnedWhileItsRoughnessIsBlended) {
+  // The target is the sphere turned by 120 degrees and made rough (each vertex moved along its radius by
+  // up to half an edge), so that its faces' own rotations scatter by tens of degrees about the turn, as
+  // they do between real shapes. The in-between wanted is the turn by 60 degrees of the source blended
+  // with the target turned back: the roughness faded in, the turn followed.
+  const TriangleMesh m = test::icosphere(4);
+  const double edge = (m.V.row(m.F(0, 0)) - m.V.row(m.F(0, 1))).norm();
+  MatrixX3d rough = m.V;
+  std::uint32_t state = 12345;
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
+    state = state * 1664525u + 1013904223u;
+    const double u = static_cast<double>(state >> 8) / static_cast<double>(1u << 24) - 0.5;  // [-0.5, 0.5)
+    rough.row(v) *= 1.0 + u * edge;
+  }
+  const Eigen::Vector3d axis(1, 2, -1);
+  const Eigen::RowVector3d origin = Eigen::RowVector3d::Zero();
+  const MatrixX3d target = turned(rough, deg(120), axis, origin);
+  const MatrixX3d wanted = turned(blend(m.V, rough, 0.5), deg(60), axis, origin);
+  ArapInterpolationOptions per_face;
+  per_face.rotation_smoothing = 0;
+  const ArapInterpolator smooth(m.F, m.V, target), own(m.F, m.V, target, per_face);
+  // Measured: 0.017 edges with the smoothed field, 0.26 with each face's own rotation.
+  EXPECT_LT(max_distance(smooth.at(0.5), wanted), 0.05 * edge);
+  EXPECT_GT(max_distance(own.at(0.5), wanted), 0.1 * edge);  // the case needs the smoothing
+}
+
 TEST(ArapInterpolator, ZeroAreaFacesGiveNoNaN) {
   TriangleMesh m = test::icosphere(2);
   // Face 0 flattened onto one of its edges in both shapes, face 5 in the target only, and a face with a
@@ -341,6 +369,11 @@ TEST(ArapInterpolator, BadInputAndCancelThrow) {
   MatrixX3i F = m.F;
   F(0, 0) = static_cast<int>(m.V.rows());
   EXPECT_THROW(ArapInterpolator(F, m.V, m.V), InvalidMeshError);
+  for (double smoothing : {-0.1, std::nan("")}) {
+    ArapInterpolationOptions bad;
+    bad.rotation_smoothing = smoothing;
+    EXPECT_THROW(ArapInterpolator(m.F, m.V, m.V, bad), Error) << smoothing;
+  }
   ArapInterpolationOptions options;
   std::vector<double> seen;
   options.progress = [&](double fraction) {

@@ -68,6 +68,25 @@ def test_disk_gives_finite_frames():
     assert all(np.isfinite(f).all() for f in frames)
 
 
+def test_rotation_smoothing_reaches_the_library():
+    # A rough sphere turned: each face's own rotation (0) scatters, the smoothed field follows the turn.
+    V, F = icosphere(3)
+    rough = V * (1 + 0.02 * np.random.default_rng(7).uniform(-1, 1, (len(V), 1)))
+    target = rough @ rotation_z(120).T
+    wanted = (0.5 * (V + rough)) @ rotation_z(60).T
+    smoothed = api.interpolate(F, V, target, [0.5])[0]
+    own = api.interpolate(F, V, target, [0.5], rotation_smoothing=0)[0]
+    assert np.abs(smoothed - wanted).max() < 0.5 * np.abs(own - wanted).max()
+    assert np.array_equal(api.interpolate(F, V, target, [0.5], rotation_smoothing=0.1)[0], smoothed)
+
+
+@pytest.mark.parametrize("smoothing", [-0.1, float("nan"), float("inf")])
+def test_bad_rotation_smoothing_raises_value_error(smoothing):
+    V, F = icosphere(2)
+    with pytest.raises(ValueError, match="rotation_smoothing"):
+        api.interpolate(F, V, 2 * V, [0.5], rotation_smoothing=smoothing)
+
+
 @pytest.mark.parametrize("faces, source, target, ts, method, word", [
     (np.zeros((2, 4), dtype=np.int32), np.zeros((3, 3)), np.zeros((3, 3)), [0.5], "arap", "triangles"),
     (np.array([[0, 1, 2]]), np.zeros((3, 3)), np.zeros((4, 3)), [0.5], "arap", "same shape"),

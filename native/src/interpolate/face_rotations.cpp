@@ -42,6 +42,30 @@ Eigen::Vector3d nearest_branch(const Eigen::Vector3d& log, const Eigen::Vector3d
   return (angle + k * kTwoPi) * axis;
 }
 
+std::vector<std::vector<int>> face_neighbours(const FacesRef& F, const std::vector<char>& skipped) {
+  // From the sorted (edge, face) list; a non-manifold edge links all of its faces.
+  const Eigen::Index nf = F.rows();
+  std::vector<std::pair<long long, int>> edge_faces;
+  edge_faces.reserve(3 * nf);
+  for (Eigen::Index f = 0; f < nf; ++f) {
+    if (skipped[f]) continue;
+    for (int k = 0; k < 3; ++k) edge_faces.emplace_back(edge_key(F(f, k), F(f, (k + 1) % 3)), static_cast<int>(f));
+  }
+  std::sort(edge_faces.begin(), edge_faces.end());
+  std::vector<std::vector<int>> neighbours(nf);
+  for (std::size_t i = 0; i < edge_faces.size();) {
+    std::size_t j = i;
+    while (j < edge_faces.size() && edge_faces[j].first == edge_faces[i].first) ++j;
+    for (std::size_t a = i; a < j; ++a)
+      for (std::size_t b = a + 1; b < j; ++b) {
+        neighbours[edge_faces[a].second].push_back(edge_faces[b].second);
+        neighbours[edge_faces[b].second].push_back(edge_faces[a].second);
+      }
+    i = j;
+  }
+  return neighbours;
+}
+
 FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const VerticesRef& target, double min_area,
                              const Eigen::Vector3d& hint) {
   const Eigen::Index nf = F.rows();
@@ -75,26 +99,8 @@ FaceRotations face_rotations(const FacesRef& F, const VerticesRef& source, const
     angle[f] = aa.angle();
   }
 
-  // Faces across each interior edge, from the sorted (edge, face) list; a non-manifold edge links all
-  // of its faces.
-  std::vector<std::pair<long long, int>> edge_faces;
-  edge_faces.reserve(3 * nf);
-  for (Eigen::Index f = 0; f < nf; ++f) {
-    if (out.skipped[f]) continue;
-    for (int k = 0; k < 3; ++k) edge_faces.emplace_back(edge_key(F(f, k), F(f, (k + 1) % 3)), static_cast<int>(f));
-  }
-  std::sort(edge_faces.begin(), edge_faces.end());
-  std::vector<std::vector<int>> neighbours(nf);
-  for (std::size_t i = 0; i < edge_faces.size();) {
-    std::size_t j = i;
-    while (j < edge_faces.size() && edge_faces[j].first == edge_faces[i].first) ++j;
-    for (std::size_t a = i; a < j; ++a)
-      for (std::size_t b = a + 1; b < j; ++b) {
-        neighbours[edge_faces[a].second].push_back(edge_faces[b].second);
-        neighbours[edge_faces[b].second].push_back(edge_faces[a].second);
-      }
-    i = j;
-  }
+  out.neighbours = face_neighbours(F, out.skipped);
+  const std::vector<std::vector<int>>& neighbours = out.neighbours;
 
   // Each piece starts from its least rotated face (its principal log is the least ambiguous), which
   // takes the branch nearest the hint; breadth first, every other face takes the branch nearest to its

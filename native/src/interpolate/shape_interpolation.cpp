@@ -12,6 +12,7 @@
 #include "detail/parallel_for.h"
 #include "detail/union_find.h"
 #include "face_rotations.h"
+#include "smooth_rotations.h"
 #include "meshmorph/error.h"
 #include "spd_solver.h"
 
@@ -134,6 +135,9 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
                     "shape interpolation: a face refers to a vertex beyond the ", nv, " given");
   MESHMORPH_REQUIRE(source.allFinite() && target.allFinite(), InvalidMeshError, "shape interpolation: the ",
                     source.allFinite() ? "target" : "source", " has non-finite coordinates");
+  MESHMORPH_REQUIRE(options.rotation_smoothing >= 0 && std::isfinite(options.rotation_smoothing), Error,
+                    "shape interpolation: the rotation smoothing must be a length of 0 or more (a fraction of "
+                    "the diagonal), not ", options.rotation_smoothing);
   State& s = *state_;
   s.source = source;
   s.target = target;
@@ -141,9 +145,11 @@ ArapInterpolator::ArapInterpolator(const FacesRef& F, const VerticesRef& source,
   report(options, 0.0);
 
   const double diagonal = nv ? (source.colwise().maxCoeff() - source.colwise().minCoeff()).norm() : 0.0;
-  const detail::FaceRotations rotations =
+  detail::FaceRotations rotations =
       detail::face_rotations(F, source, target, options.degenerate_area * diagonal * diagonal, options.rotation_hint);
   s.degenerate = rotations.skipped_count;
+  report(options, 0.2);
+  detail::smooth_rotations(F, source, options.rotation_smoothing * diagonal, options.solver, rotations);
   report(options, 0.3);
 
   // Pieces are the vertices linked by faces with a gradient; each has one vertex held (the energy does

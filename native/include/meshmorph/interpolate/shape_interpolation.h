@@ -4,7 +4,8 @@
 // G(t) = R(t) ((1 - t) I + t S) with R(t) = exp(t log R), and the vertices at t are the least-squares
 // (Poisson) fit of those gradients (Alexa et al. 2000; Xu et al. 2005). The rotation logs are made
 // consistent over the face adjacency, so that a limb turning by more than 180 degrees does not flip
-// (Kircher and Garland 2008; Baek et al. 2015). By default each closed piece is then scaled about its
+// (Kircher and Garland 2008; Baek et al. 2015), and then smoothed over the surface (rotation_smoothing),
+// R becoming the smoothed rotation and S the rest of A. By default each closed piece is then scaled about its
 // centroid so that it encloses the blend of the two end volumes (see keep_blended_volume).
 
 #include <functional>
@@ -26,6 +27,12 @@ struct ArapInterpolationOptions {
   // vector (radians). The two ends alone cannot tell a rigid turn by 270 degrees from one by -90; the
   // default (zero) takes the shortest. Every other face follows its neighbour's branch.
   Eigen::Vector3d rotation_hint = Eigen::Vector3d::Zero();
+  // The rotation field is smoothed over this length (a fraction of the source's bounding-box diagonal)
+  // before it is interpolated, and the rest of each face's gradient is blended linearly. Per-face
+  // rotations between real shapes are noisy, and interpolating them one by one crumples the in-betweens
+  // (see src/interpolate/smooth_rotations.h); at a tenth of the diagonal the turns of whole limbs are
+  // kept. 0 interpolates each face's own rotation.
+  double rotation_smoothing = 0.1;
   // Faces whose source area is below this fraction of the squared bounding-box diagonal carry no
   // gradient (their cotangent weights would be infinite); their vertices follow their other faces.
   double degenerate_area = 1e-14;
