@@ -38,7 +38,7 @@ target_include_directories(meshmorph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_tests PRIVATE meshmorph_core GTest::gtest_main)
 target_compile_options(meshmorph_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(meshmorph_tests PRIVATE MESHMORPH_DATA_DIR="${MESHMORPH_DATA_DIR}"
-  MESHMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  MESHMORPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data" MESHMORPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(meshmorph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Long tests, run by label ("ctest -L long"): cancelling a ~46,000-vertex morph at 20 moments.

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -15,8 +17,10 @@
 #include <vector>
 
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
 
 #include "meshmorph/error.h"
+#include "meshmorph/io/read_pairs.h"
 #include "meshmorph/morph/morph.h"
 #include "support/mesh_factory.h"
 
@@ -134,6 +138,66 @@ TEST(CheckLandmarkOrder, MorphWithTheCommonMethodRefusesASwappedSetBeforeOptimiz
   EXPECT_EQ(std::count(stages.begin(), stages.end(), "parameterize"), 0);
 }
 
+TEST(CheckLandmarkOrder, ManToBullInAnotherPosePassesAndItsSwappedFeetAreRefused) {
+  // examples/pairs/man_bull.json: the man stands with his hands at his hips, the bull reaches its front
+  // hooves past its lowered muzzle. Seen from the centroids, 'front left foot' turns the other way in
+  // most of its triples, but no exchange of two targets explains it: the set is consistent (it morphs).
+  const TriangleMesh man = test::load_real_mesh("man"), bull = test::load_real_mesh("bull");
+  const std::vector<FeaturePair> pairs = read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs/man_bull.json");
+  ASSERT_EQ(pairs[0].name, "front left foot");
+  ASSERT_EQ(pairs[1].name, "front right foot");
+  const LandmarkOrderReport r = compare_landmark_order(pairs, man.V, man.F, bull.V, bull.F, WarpDomain::kSphere);
+  std::cout << "man -> bull: " << r.reversed_triples << " of " << r.judged_triples << " reversed, worst share "
+            << r.worst_share << "\n";
+  EXPECT_GT(r.worst_share, 0.5);  // the old rule (a pair reversed in most of its triples) refused it
+  EXPECT_TRUE(r.reversed_pairs.empty());
+  EXPECT_EQ(refusal(pairs, man, bull), "");
+  const std::string hind = refusal(swap_targets(pairs, 2, 3), man, bull);
+  std::cout << hind << "\n";
+  EXPECT_TRUE(names_both(hind, "hind left foot", "hind right foot")) << hind;
+  // The front feet exchanged are refused too, but the blame is shared: 'front left foot' is already
+  // turned in the pose, so exchanging it with 'hind right foot' takes back as many reversals (15 -> 7).
+  const std::string front = refusal(swap_targets(pairs, 0, 1), man, bull);
+  std::cout << front << "\n";
+  EXPECT_NE(front.find("inconsistent: 'front left foot'"), std::string::npos) << front;
+}
+
+TEST(CheckLandmarkOrder, EveryExampleSetPassesAndEachOfItsLeftRightSwapsIsRefused) {
+  // examples/pairs: the eleven hand-checked cross-object sets. Each one's pairs named "... left ..." and
+  // "... right ..." exchanged must be refused, naming at least one of the two.
+  int swaps = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs")) {
+    std::ifstream in(entry.path());
+    const nlohmann::json spec = nlohmann::json::parse(in);
+    const auto stem = [](const std::string& file) { return file.substr(0, file.rfind('.')); };
+    const TriangleMesh s = test::load_real_mesh(stem(spec["source"])), t = test::load_real_mesh(stem(spec["target"]));
+    const std::vector<FeaturePair> pairs = read_pairs(entry.path().string());
+    const std::string name = entry.path().stem().string();
+    EXPECT_EQ(refusal(pairs, s, t), "") << name;
+    for (std::size_t a = 0; a < pairs.size(); ++a) {
+      const std::size_t at = pairs[a].name.find("left");
+      if (at == std::string::npos) continue;
+      const std::string mirrored = std::string(pairs[a].name).replace(at, 4, "right");
+      for (std::size_t b = 0; b < pairs.size(); ++b) {
+        if (pairs[b].name != mirrored) continue;
+        ++swaps;
+        const std::string message = refusal(swap_targets(pairs, a, b), s, t);
+        if (name == "bull_bear" && pairs[a].name == "left horn / ear") {
+          // Known miss (the rule before this one missed it too): the horns stand close together, seen
+          // from the centroid nearly in line with the rest, and their exchange turns over only 6 more
+          // triples (25 of 88). Kept here so that a check that catches it shows.
+          EXPECT_EQ(message, "") << "the bull's horn exchange is caught now: make it an expectation";
+          continue;
+        }
+        EXPECT_TRUE(message.find("'" + pairs[a].name + "'") != std::string::npos ||
+                    message.find("'" + pairs[b].name + "'") != std::string::npos)
+            << name << ", " << pairs[a].name << " exchanged with " << pairs[b].name << ": " << message;
+      }
+    }
+  }
+  EXPECT_GE(swaps, 20);
+}
+
 TEST(CheckLandmarkOrder, SphereWithLeftAndRightSwappedIsRefusedNamingThePairs) {
   const TriangleMesh ball = test::icosphere(3);
   const std::vector<FeaturePair> pairs = face_pairs(ball.V, ball.V);
@@ -182,7 +246,7 @@ TEST(CheckLandmarkOrder, DiskWithSwappedPairsIsRefusedAndTheSameSetPasses) {
   }
   EXPECT_EQ(refusal(pairs, disk, disk, WarpDomain::kDisk), "");
   const std::string message = refusal(swap_targets(pairs, 0, 1), disk, disk, WarpDomain::kDisk);
-  EXPECT_NE(message.find("pair 1, pair 2"), std::string::npos) << message;
+  EXPECT_NE(message.find("pair 1 and pair 2"), std::string::npos) << message;
 }
 
 TEST(CheckLandmarkOrder, ThreeLandmarksAreNeverRefused) {

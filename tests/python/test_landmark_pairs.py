@@ -17,15 +17,11 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 CLI = os.environ.get("MESHMORPH_CLI", str(ROOT / "build/native/meshmorph"))
 PAIRS = sorted((ROOT / "examples" / "pairs").glob("*.json"))
 
-# name -> the one-line message seen on 2026-12-16 (the CLI of main at 0d28412)
-# man_bull is refused by the landmark order check, though the renders show left = left on both (the bull's
-# front hooves stretch forward past its lowered muzzle, the man's hands hang at his hips). camel_dino and
-# armadillo_dino (dino as target) were refused by the landmark phase until its barrier measured spherical
-# faces in their tangent planes (see correspond/barrier_newton.cpp).
-KNOWN_FAILING = {
-    "man_bull": "the feature pairs are inconsistent: 'front left foot' is in the opposite turning order among the "
-                "other landmarks on the target (7 of 30 landmark triples reversed; left and right swapped?)",
-}
+# name -> the one-line message seen when it failed. Empty now: man_bull, refused by the landmark order check
+# until that check asked whether an exchange of two targets explains the reversed triples (see
+# check_landmark_order.h), morphs; camel_dino and armadillo_dino (dino as target) were refused by the landmark
+# phase until its barrier measured spherical faces in their tangent planes (see correspond/barrier_newton.cpp).
+KNOWN_FAILING = {}
 
 
 def _param(path):

@@ -76,6 +76,75 @@ std::vector<Eigen::Vector3d> seen_from_centroid(const std::vector<FeaturePair>& 
   return out;
 }
 
+// The exchanges of two pairs' targets that explain the reversed triples, greedily: each one taken while
+// it leaves at most half of the triples reversed before it, among the pairs of pairs whose common
+// triples are nearly all reversed. `turn(x, i, j, k)` is the triple's turn on
+// one surface's landmark positions x (0 when unclear). Returns the exchanged pairs, two by two.
+template <class Turn>
+std::vector<int> explaining_swaps(const std::vector<Eigen::Vector3d>& source, std::vector<Eigen::Vector3d> target,
+                                  const Turn& turn, std::size_t reversed_now) {
+  const std::size_t n = source.size();
+  struct Triple {
+    std::size_t i, j, k;
+    int source_turn;
+  };
+  std::vector<Triple> triples;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (std::size_t k = j + 1; k < n; ++k)
+        if (const int os = turn(source, i, j, k, false)) triples.push_back({i, j, k, os});
+  const auto flipped = [&](const std::vector<Eigen::Vector3d>& x, const Triple& q) {
+    const int ot = turn(x, q.i, q.j, q.k, true);
+    return ot != 0 && ot != q.source_turn;
+  };
+  std::vector<int> swaps;
+  std::vector<char> used(n, 0);
+  while (reversed_now > 0) {
+    std::vector<char> flipped_now(triples.size());
+    for (std::size_t q = 0; q < triples.size(); ++q) flipped_now[q] = flipped(target, triples[q]);
+    // Exchanging two targets turns over every triple with both in it, so a swapped pair has nearly all
+    // of those reversed (3 in 4 of at least two judged); only such pairs are tried.
+    std::vector<std::size_t> judged_with(n * n, 0), reversed_with(n * n, 0);
+    for (std::size_t q = 0; q < triples.size(); ++q) {
+      const Triple& t = triples[q];
+      if (turn(target, t.i, t.j, t.k, true) == 0) continue;
+      for (const std::size_t e : {t.i * n + t.j, t.i * n + t.k, t.j * n + t.k}) {
+        ++judged_with[e];
+        reversed_with[e] += flipped_now[q];
+      }
+    }
+    const auto nearly_all_reversed = [&](std::size_t a, std::size_t b) {
+      const std::size_t e = a * n + b;
+      return judged_with[e] >= 2 && 4 * reversed_with[e] >= 3 * judged_with[e];
+    };
+    std::size_t best = reversed_now, best_a = 0, best_b = 0;
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = a + 1; b < n; ++b) {
+        if (used[a] || used[b] || !nearly_all_reversed(a, b)) continue;
+        std::swap(target[a], target[b]);
+        std::size_t after = reversed_now;
+        for (std::size_t q = 0; q < triples.size(); ++q) {
+          const Triple& t = triples[q];
+          if (t.i != a && t.j != a && t.k != a && t.i != b && t.j != b && t.k != b) continue;
+          after = after - static_cast<std::size_t>(flipped_now[q]) + static_cast<std::size_t>(flipped(target, t));
+        }
+        std::swap(target[a], target[b]);
+        if (after < best) {
+          best = after;
+          best_a = a;
+          best_b = b;
+        }
+      }
+    if (2 * best > reversed_now) break;
+    std::swap(target[best_a], target[best_b]);
+    used[best_a] = used[best_b] = 1;
+    swaps.push_back(static_cast<int>(best_a));
+    swaps.push_back(static_cast<int>(best_b));
+    reversed_now = best;
+  }
+  return swaps;
+}
+
 }  // namespace
 
 LandmarkOrderReport compare_landmark_order(const std::vector<FeaturePair>& pairs, const VerticesRef& Vs,
@@ -126,6 +195,16 @@ LandmarkOrderReport compare_landmark_order(const std::vector<FeaturePair>& pairs
     any = any || share[q] > options.reversed_share;
   }
   if (!any) return report;
+  // Something is reversed. The set is inconsistent when that is explained: exchanging two pairs'
+  // targets (left and right) takes away at least half of the reversed triples, or most of the set is
+  // reversed (the target is the source's mirror image: then the pairs most involved are named). A consistent set in a very different pose reverses a few
+  // triples around one landmark that no exchange explains: man -> bull (a man's hands at his hips, a
+  // bull's hooves past its lowered muzzle) has 7 of 30 reversed around 'front left foot', and the best
+  // exchange leaves 5; every left-right swap of the examples' sets is taken back by one exchange.
+  const auto turn_on = [&](const std::vector<Eigen::Vector3d>& x, std::size_t i, std::size_t j, std::size_t k,
+                           bool on_target) { return turn(x, on_target ? Nt : Ns, i, j, k); };
+  report.reversed_pairs = explaining_swaps(s, t, turn_on, report.reversed_triples);
+  if (!report.reversed_pairs.empty() || 2 * report.reversed_triples <= report.judged_triples) return report;
   // The pairs to blame: the fewest that take part in every reversed triple, most involved first, while
   // each still has a good part of its own triples reversed. A swap of two pairs' targets reverses only
   // triples with one of the two in them.

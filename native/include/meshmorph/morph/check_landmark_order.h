@@ -19,10 +19,15 @@ namespace meshmorph {
 // vector instead (the turn of the triangle projected onto the plane it faces, judged when it is not
 // thin). The sphere or disk maps are not compared:
 // two inputs' maps differ by large smooth distortions that turn many triples over.
-// A pair is reversed when more than reversed_share of the judged triples it is in are reversed: a
-// swap of two pairs' targets (left and right) reverses every triple with both in it and most triples
-// with one of them and two landmarks near the middle. The pairs named are the fewest that take part
-// in the reversed triples, and each one's swap partner (3/4 of their common triples reversed).
+// Something is reversed when some pair has more than reversed_share of its judged triples reversed.
+// The set is refused only when that is explained: exchanging two pairs' targets (left and right) takes
+// back at least half of the reversed triples (an exchange turns over every triple with both in it, so
+// only pairs of pairs with 3 in 4 of their common triples reversed are tried, greedily, one exchange
+// after another), or more than half of all judged triples are reversed (a mirror image). A consistent
+// set in another pose can reverse one landmark's triples without any exchange explaining it (man ->
+// bull, examples/pairs: 7 of 30, the best exchange leaves 5), and it passes. The pairs named are the
+// exchanged ones; for a mirror image, the fewest that take part in the reversed triples and each one's
+// swap partner.
 struct LandmarkOrderOptions {
   double min_volume = 0.15;     // |det(a, b, c)| / (|a| |b| |c|) below this: too near a plane to judge
   double reversed_share = 0.5;  // a pair is reversed above this share of its judged triples
@@ -33,9 +38,9 @@ struct LandmarkOrderReport {
   std::size_t judged_triples = 0;    // (i; j, k) with clear directions on both surfaces
   std::size_t reversed_triples = 0;  // of those, turning the other way on the target
   double worst_share = 0;            // the largest reversed share of a pair with enough judged triples
-  // When some pair is reversed: the pairs (0-based, into the pairs given) to blame, the fewest that take
-  // part in the reversed triples (while each has at least half of reversed_share of its own reversed),
-  // most involved first. Empty when the set is consistent.
+  // When the set is inconsistent: the pairs (0-based, into the pairs given) to blame: the exchanged
+  // ones, two by two, or for a mirror image the fewest that take part in the reversed triples (while each
+  // has at least half of reversed_share of its own reversed), most involved first. Empty otherwise.
   std::vector<int> reversed_pairs;
 };
 
