@@ -45,6 +45,7 @@ gtest_discover_tests(meshmorph_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300
 add_executable(meshmorph_long_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/support/mesh_factory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/cancel_morph.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/correspond/pull_from_the_other_side.cpp
 )
 target_include_directories(meshmorph_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(meshmorph_long_tests PRIVATE meshmorph_core GTest::gtest_main)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "correspond/approximation_phase.h"
 #include "correspond/coarse_domain.h"
@@ -125,14 +127,23 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"sampled_edges", a.sampled_edges},
             {"seconds", a.seconds}}},
           {"vertex_cap", r.vertex_cap},
+          {"started_on_target", r.started_on_target},
           {"fold_free", {{"source_domain", r.fold_free_source}, {"target_domain", r.fold_free_target}}},
           {"seconds", r.seconds}};
 }
 
-CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
-                                               const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& Pt,
-                                               WarpDomain domain, const std::vector<FeaturePair>& pairs,
-                                               const CommonTriangulationOptions& options) {
+namespace {
+
+// The landmark phase could not carry every landmark onto its partner, starting from this side.
+struct LandmarksStalled {
+  std::string message;
+};
+
+// build_common_triangulation with T started on the source's side; LandmarksStalled when its pull stalls.
+CommonTriangulation build_one_way(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
+                                  const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& Pt,
+                                  WarpDomain domain, const std::vector<FeaturePair>& pairs,
+                                  const CommonTriangulationOptions& options) {
   const auto start = Clock::now();
   const bool sphere = domain == WarpDomain::kSphere;
   CommonTriangulation result;
@@ -150,7 +161,11 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
     phase.fold_free_source = certified(T, T.a, F);
     phase.fold_free_target = certified(T, T.b, F);
   };
-  report.landmarks = correspond::pull_landmarks(T, landmarks, names, options.keep_going);
+  try {
+    report.landmarks = correspond::pull_landmarks(T, landmarks, names, options.keep_going);
+  } catch (const InvalidPairsError& e) {
+    throw LandmarksStalled{e.what()};
+  }
   certify(report.landmarks);
   report.distortion = correspond::relax_distortion(T, landmarks, options.keep_going);
   certify(report.distortion);
@@ -189,6 +204,49 @@ CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const Face
                     report.fold_free_source ? "target's" : "source's", " domain");
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
+}
+
+// Source and target exchanged in a result (or a report) made the other way round.
+void exchange_sides(CorrespondPhaseReport& r) { std::swap(r.fold_free_source, r.fold_free_target); }
+
+void exchange_sides(CommonTriangulation& t) {
+  std::swap(t.source, t.target);
+  std::swap(t.source_domain, t.target_domain);
+  std::swap(t.on_source, t.on_target);
+  CommonTriangulationReport& r = t.report;
+  exchange_sides(r.landmarks);
+  exchange_sides(r.distortion);
+  std::swap(r.approximation.source_max_error, r.approximation.max_error_percent);
+  std::swap(r.approximation.source_faces_facing_against, r.approximation.faces_facing_against);
+  std::swap(r.fold_free_source, r.fold_free_target);
+}
+
+}  // namespace
+
+CommonTriangulation build_common_triangulation(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
+                                               const VerticesRef& Vt, const FacesRef& Ft, const VerticesRef& Pt,
+                                               WarpDomain domain, const std::vector<FeaturePair>& pairs,
+                                               const CommonTriangulationOptions& options) {
+  std::string stalled;
+  try {
+    return build_one_way(Vs, Fs, Ps, Vt, Ft, Pt, domain, pairs, options);
+  } catch (const LandmarksStalled& e) {
+    stalled = e.message;
+  }
+  // The pull starts from one input's map, and where the two maps disagree most about nearby landmarks
+  // it can stall from one side and not from the other (the ground-truth cow with 50 landmarks: 340
+  // steps from the source's side, 3 s from the target's). So it is tried once more the other way round.
+  std::vector<FeaturePair> exchanged = pairs;
+  for (FeaturePair& p : exchanged) std::swap(p.source, p.target);
+  try {
+    CommonTriangulation result = build_one_way(Vt, Ft, Pt, Vs, Fs, Ps, domain, exchanged, options);
+    exchange_sides(result);
+    result.report.started_on_target = true;
+    return result;
+  } catch (const LandmarksStalled&) {
+    MESHMORPH_REQUIRE(false, InvalidPairsError, stalled, ", and also starting from the target's side");
+  }
+  return {};
 }
 
 }  // namespace meshmorph

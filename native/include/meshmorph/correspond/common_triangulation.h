@@ -45,6 +45,9 @@ struct CommonTriangulationReport {
   CorrespondPhaseReport landmarks, distortion;
   ApproximationReport approximation;
   int vertex_cap = 0;
+  // The landmarks' pull stalled starting from the source's side, and T was built from the target's (the
+  // figures stay by input: source is still the source).
+  bool started_on_target = false;
   bool fold_free_source = false, fold_free_target = false;  // certified by exact orientation tests
   double seconds = 0;
 };
@@ -75,7 +78,8 @@ struct CommonTriangulationOptions {
 // symmetric Dirichlet barrier, with edge splits where the pull stalls; the distortion is lowered with
 // the landmarks held (phase 2); then T is refined until, lifted onto each input through that input's
 // map, it is within the tolerance of both everywhere (phase 3). Every step keeps every face positive,
-// and both embeddings are certified after each phase.
+// and both embeddings are certified after each phase. When the pull stalls, all of it is run once more
+// with the inputs' roles exchanged (T started on the target's side; report.started_on_target).
 struct CommonTriangulation {
   MatrixX3i F;              // counter-clockwise seen from outside, like the inputs
   MatrixX3d source;         // on the source surface (t = 0)
