@@ -78,8 +78,8 @@ std::vector<Eigen::Vector3d> seen_from_centroid(const std::vector<FeaturePair>& 
 
 // The exchanges of two pairs' targets that explain the reversed triples, greedily: each one taken while
 // it leaves at most half of the triples reversed before it, among the pairs of pairs whose common
-// triples are nearly all reversed. `turn(x, i, j, k)` is the triple's turn on
-// one surface's landmark positions x (0 when unclear). Returns the exchanged pairs, two by two.
+// triples are nearly all reversed. `turn(x, i, j, k, on_target)` is the triple's turn on one surface's
+// landmark positions x (0 when unclear). Returns the exchanged pairs, two by two.
 template <class Turn>
 std::vector<int> explaining_swaps(const std::vector<Eigen::Vector3d>& source, std::vector<Eigen::Vector3d> target,
                                   const Turn& turn, std::size_t reversed_now) {
