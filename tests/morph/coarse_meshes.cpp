@@ -153,7 +153,13 @@ nlohmann::json expect_outcome(const TriangleMesh& s, const TriangleMesh& t, cons
   EXPECT_EQ(static_cast<int>(got), static_cast<int>(expected)) << message;
   EXPECT_NE(message.find(says), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+  // A guard against hangs, not a speed figure: a case takes at most ~1.5 s of CPU in Release, and the
+  // sanitizers slow it about ten times (CI saw 10.5 s for the triceratops into the cow scaled by 1e-6).
+#ifdef __SANITIZE_ADDRESS__
+  EXPECT_LT(cpu_seconds() - start, 60.0);
+#else
   EXPECT_LT(cpu_seconds() - start, 10.0);
+#endif
   EXPECT_LT(peak_memory_mib(), 1024.0);
   return report;
 }
