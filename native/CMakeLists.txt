@@ -53,6 +53,7 @@ add_library(meshmorph_core STATIC
   src/correspond/map_walk.cpp
   src/correspond/coarse_domain.cpp
   src/correspond/approximation_phase.cpp
+  src/correspond/collapse_edges.cpp
   src/correspond/edge_flips.cpp
   src/correspond/common_triangulation.cpp
   src/morph/check_landmark_order.cpp

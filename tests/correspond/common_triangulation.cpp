@@ -118,6 +118,16 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
   EXPECT_LE(at1.hausdorff_percent, 0.26);
   EXPECT_NEAR(at0.area_ratio, 1.0, 0.01);
   EXPECT_NEAR(at1.area_ratio, 1.0, 0.01);
+  // Fewer vertices than the two inputs have together: the refinement inserts points on each input in
+  // turn, and the collapses take out those both shapes can do without (1.48 times the sum without them).
+  const auto& approximation = r.report["correspondence"]["approximation"];
+  EXPECT_GT(approximation["edge_collapses"].get<int>(), 0);
+  EXPECT_LE(r.source.rows(), cow.V.rows() + tri.V.rows());
+  // And few slivers on either surface: under 2 % of the faces have a corner under 1 degree (3.8 % and
+  // 1.7 % without the collapses).
+  EXPECT_EQ(kMinAngleBinEdges[1], 1.0);
+  for (const Fidelity* end : {&at0, &at1})
+    EXPECT_LE(static_cast<double>(end->min_angle_histogram.front()), 0.02 * static_cast<double>(r.F.rows()));
 }
 
 TEST(CommonTriangulation, DisksGiveAValidDiskWithinTheToleranceAtBothEnds) {

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <limits>
 
+#include "correspond/collapse_edges.h"
 #include "correspond/edge_flips.h"
 #include "detail/cancel_check.h"
 #include "detail/edge_key.h"
@@ -90,27 +91,10 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   std::vector<WorstPoint> edge_worst(keys.size());
   std::atomic<std::size_t> sampled{0};
   for_each_until_cancelled(keys.size(), keep_going, [&](std::size_t e) {
-    std::vector<InputMap::Crossing> crossings;
     const int u = static_cast<int>(keys[e] >> 31), v = static_cast<int>(keys[e] & ((1LL << 31) - 1));
-    WorstPoint& w = edge_worst[e];
-    const auto consider = [&](double error, double mu) {
-      if (error > w.error) w = {error, WorstPoint::kOnEdge, Vec3::Zero(), u, v, mu};
-    };
-    if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
-      // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
-      // edge at 15 points instead, and count it (the report's sampled_edges).
-      ++sampled;
-      for (int k = 1; k < 16; ++k) {
-        const double t = k / 16.0;
-        Vec3 q = (1 - t) * E[u] + t * E[v];
-        if (T.sphere) q.normalize();
-        const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
-        consider((on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm(), t);
-      }
-      return;
-    }
-    for (const auto& c : crossings)
-      consider((c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm(), c.mu);
+    const EdgeError worst = edge_error(T.sphere, E, input, lifted, u, v);
+    if (worst.sampled) ++sampled;
+    if (worst.error > 0) edge_worst[e] = {worst.error, WorstPoint::kOnEdge, Vec3::Zero(), u, v, worst.mu};
   });
   // An edge's error belongs to both faces beside it (the other one, if clean, measured it before).
   const auto worst_of = [&](int u, int v) -> const WorstPoint& {
@@ -180,7 +164,75 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   return true;
 }
 
+double surface_area(const InputMap& input) {
+  double sum = 0;
+  for (Eigen::Index f = 0; f < input.F().rows(); ++f) {
+    const Vec3 a = input.V().row(input.F()(f, 0)), b = input.V().row(input.F()(f, 1)), c = input.V().row(input.F()(f, 2));
+    sum += 0.5 * (b - a).cross(c - a).norm();
+  }
+  return sum;
+}
+
+double lifted_area(const CommonMesh& T, const Lifting& l) {
+  double sum = 0;
+  for (const Face& f : T.faces) sum += 0.5 * (l.x[f[1]] - l.x[f[0]]).cross(l.x[f[2]] - l.x[f[0]]).norm();
+  return sum;
+}
+
 }  // namespace
+
+EdgeError edge_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted, int u,
+                     int v) {
+  EdgeError worst;
+  const auto consider = [&](double error, double mu) {
+    if (error > worst.error) {
+      worst.error = error;
+      worst.mu = mu;
+    }
+  };
+  std::vector<InputMap::Crossing> crossings;
+  if (!input.crossings(E[u], lifted.on[u].face, E[v], crossings)) {
+    // The walk gave up (an edge running along the map's rim, or rounding at a corner): measure the
+    // edge at 15 points instead, and count it (the report's sampled_edges).
+    worst.sampled = true;
+    for (int k = 1; k < 16; ++k) {
+      const double t = k / 16.0;
+      Vec3 q = (1 - t) * E[u] + t * E[v];
+      if (sphere) q.normalize();
+      const Vec3 on_input = input.lift(input.locate(q, lifted.on[u].face));
+      consider((on_input - (lifted.x[u] + t * (lifted.x[v] - lifted.x[u]))).norm(), t);
+    }
+    return worst;
+  }
+  for (const auto& c : crossings) consider((c.position - (lifted.x[u] + c.mu * (lifted.x[v] - lifted.x[u]))).norm(), c.mu);
+  return worst;
+}
+
+double patch_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                   const std::vector<Face>& faces, const std::vector<int>& inside,
+                   const std::vector<std::pair<int, int>>& new_edges, std::vector<int>& landed) {
+  const WarpDomain domain = sphere ? WarpDomain::kSphere : WarpDomain::kDisk;
+  constexpr double kInside = -1e-9;
+  double worst = 0;
+  landed.assign(inside.size(), -1);
+  for (std::size_t i = 0; i < inside.size(); ++i) {
+    const int j = inside[i];
+    const Vec3 q = input.from_map(input.S().row(j).transpose());
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+      const Face& F = faces[f];
+      if (sphere && !(q.dot(E[F[0]] + E[F[1]] + E[F[2]]) > 0)) continue;
+      const Vec3 w = barycentric(E[F[0]], E[F[1]], E[F[2]], q, domain);
+      if (w.minCoeff() < kInside) continue;
+      landed[i] = static_cast<int>(f);
+      const Vec3 value = w[0] * lifted.x[F[0]] + w[1] * lifted.x[F[1]] + w[2] * lifted.x[F[2]];
+      worst = std::max(worst, (value - input.V().row(j).transpose()).norm());
+      break;
+    }
+    if (landed[i] < 0) return std::numeric_limits<double>::infinity();
+  }
+  for (const auto& [u, v] : new_edges) worst = std::max(worst, edge_error(sphere, E, input, lifted, u, v).error);
+  return worst;
+}
 
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
                    const Face& face) {
@@ -230,8 +282,10 @@ void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input
 ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
                                      double source_tolerance, double target_tolerance, int max_vertices,
                                      Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going,
-                                     const RefineOptions& options) {
+                                     const RefineOptions& options, std::vector<int>* vertex_map) {
   const auto start = Clock::now();
+  std::vector<int> renumbered(static_cast<std::size_t>(T.vertices()));
+  for (std::size_t i = 0; i < renumbered.size(); ++i) renumbered[i] = static_cast<int>(i);
   ApproximationReport report;
   // Rounds: each splits every face over its tolerance once, so faces shrink geometrically; the vertex
   // cap bounds the total.
@@ -244,6 +298,11 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   std::vector<char> against_s, against_t;
   std::vector<int> source_in_T, target_in_T;
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
+  int collapse_rounds = 0;
+  // Sweeps of one collapse pass: each tries only the vertices the one before changed or held back.
+  constexpr int kCollapseSweeps = 12;
+  constexpr double kExact = 1e-9, kKeptArea = 0.995;
+  std::vector<char> fixed = options.fixed;
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
   // a second, a round more than a second.
   const auto check = [&keep_going] { check_cancel(keep_going); };
@@ -306,6 +365,50 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       }
     }
     report.faces_over = over.size();
+    // A T that is both inputs exactly (identical inputs, exact pairs) stays so: a collapse would only
+    // bring its shapes from exact to within the tolerance.
+    const bool exact = report.source_max_error <= kExact * source_tolerance && report.max_error_percent <= kExact * target_tolerance;
+    if (over.empty() && facing.empty() && !exact && collapse_rounds < options.collapse_passes &&
+        report.rounds < kMaxRounds) {
+      ++collapse_rounds;
+      int collapsed = 0;
+      std::vector<char> changed, candidates;
+      // The shapes keep at least kKeptArea of their inputs' area (issue 11 asks for 1 %; the rounds after
+      // the collapses move it a little either way).
+      // Where they are short of it already, collapses may not make that worse.
+      AreaBudget budget{std::max(0.0, lifted_area(T, on_source) - kKeptArea * surface_area(source)),
+                        std::max(0.0, lifted_area(T, on_target) - kKeptArea * surface_area(target))};
+      for (int sweep = 0; sweep < kCollapseSweeps; ++sweep) {
+        const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
+                                           {T.b, target, on_target, target_in_T, target_tolerance}, fixed,
+                                           candidates, budget, keep_going);
+        candidates = c.next_candidates;
+        if (c.count == 0) break;
+        collapsed += c.count;
+        // Per-face state follows the faces to their new numbers; the faces that changed are measured again.
+        const auto follow = [&c](auto& per_face) {
+          std::remove_reference_t<decltype(per_face)> moved(c.changed.size());
+          for (std::size_t f = 0; f < c.face_map.size() && f < per_face.size(); ++f)
+            if (c.face_map[f] >= 0) moved[static_cast<std::size_t>(c.face_map[f])] = per_face[f];
+          per_face.swap(moved);
+        };
+        follow(ws);
+        follow(wt);
+        follow(against_s);
+        follow(against_t);
+        follow(changed);
+        for (std::size_t f = 0; f < c.changed.size(); ++f) changed[f] = changed[f] || c.changed[f];
+        for (int& v : renumbered) v = v >= 0 ? c.vertex_map[static_cast<std::size_t>(v)] : -1;
+      }
+      report.edge_collapses += collapsed;
+      if (collapsed > 0) {
+        before = T.faces;
+        for (std::size_t f = 0; f < before.size(); ++f)
+          if (changed[f]) before[f] = Face{-1, -1, -1};
+        ++report.rounds;
+        continue;
+      }
+    }
     if ((over.empty() && facing.empty()) || report.rounds >= kMaxRounds) break;
     if (T.vertices() >= max_vertices) {
       report.capped = true;
@@ -365,6 +468,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     // A round that added no vertex would repeat itself (flips alone): the faces still over are reported.
     if (T.vertices() == vertices_before) break;
   }
+  if (vertex_map) *vertex_map = std::move(renumbered);
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

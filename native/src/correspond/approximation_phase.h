@@ -37,6 +37,25 @@ struct Lifting {
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l,
           const KeepGoing& keep_going = {});
 
+// How far the lifted edge (u, v) of T (embedded by E) strays from the input surface over it: the
+// largest distance at its crossings with the input's edges, and where (mu of the way from u); sampled
+// where the walk through the map gave up.
+struct EdgeError {
+  double error = 0;
+  double mu = 0;
+  bool sampled = false;
+};
+EdgeError edge_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted, int u,
+                     int v);
+
+// The same bound for faces not yet in T (a vertex moved, an edge collapsed): over the input vertices
+// `inside` (indices into the input, all lying in the faces' region of the domain) and the crossings
+// of `new_edges`; the other edges are assumed unchanged. landed[i]: the face of `faces` holding
+// inside[i]. +infinity where one of them lies in none of the faces.
+double patch_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
+                   const std::vector<Face>& faces, const std::vector<int>& inside,
+                   const std::vector<std::pair<int, int>>& new_edges, std::vector<int>& landed);
+
 // Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre.
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
                    const Face& face);
@@ -44,14 +63,19 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
 struct RefineOptions {
   bool insert_worst_points = true;  // split at each face's worst point; false: longest-edge bisection only
   bool flips = true;                // flip toward the diagonal that follows both surfaces (edge_flips.h)
+  // Once within the tolerance, this many times: edges whose collapse keeps both shapes within it go
+  // (collapse_edges.h), and the faces that changed are refined again.
+  int collapse_passes = 2;
+  std::vector<char> fixed;  // vertices that never move: the landmarks
 };
 
 // Refines T until every face is within its tolerance of both inputs by the bound above (in each
 // input's units) and faces the same way as each input under its centre, or T reaches `max_vertices`.
-// The report's errors are in the inputs' units until the caller scales them.
+// The report's errors are in the inputs' units until the caller scales them. Collapses renumber T's
+// vertices: vertex_map, where given, receives each original vertex's new number (-1: collapsed).
 ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, const InputMap& target,
                                      double source_tolerance, double target_tolerance, int max_vertices,
                                      Lifting& on_source, Lifting& on_target, const KeepGoing& keep_going,
-                                     const RefineOptions& options = {});
+                                     const RefineOptions& options = {}, std::vector<int>* vertex_map = nullptr);
 
 }  // namespace meshmorph::correspond

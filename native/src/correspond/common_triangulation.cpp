@@ -118,6 +118,7 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"edge_flips", a.edge_flips},
             {"refused_splits", a.refused_splits},
             {"point_insertions", a.point_insertions},
+            {"edge_collapses", a.edge_collapses},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
             {"faces_over", a.faces_over},
@@ -138,6 +139,16 @@ namespace {
 struct LandmarksStalled {
   std::string message;
 };
+
+correspond::RefineOptions refine_options(const CommonTriangulationOptions& options,
+                                         const std::vector<Landmark>& landmarks, int vertices) {
+  correspond::RefineOptions r;
+  r.insert_worst_points = options.insert_worst_points;
+  r.flips = options.flips;
+  r.fixed.assign(static_cast<std::size_t>(vertices), 0);
+  for (const Landmark& l : landmarks) r.fixed[static_cast<std::size_t>(l.vertex)] = 1;
+  return r;
+}
 
 // build_common_triangulation with T started on the source's side; LandmarksStalled when its pull stalls.
 CommonTriangulation build_one_way(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Ps,
@@ -171,11 +182,13 @@ CommonTriangulation build_one_way(const VerticesRef& Vs, const FacesRef& Fs, con
   certify(report.distortion);
 
   correspond::Lifting on_source, on_target;
+  std::vector<int> renumbered;
   const double source_unit = diagonal(Vs) / 100.0, target_unit = diagonal(Vt) / 100.0;
   report.approximation = correspond::refine_onto_both(
       T, source, target, options.tolerance_percent * source_unit, options.tolerance_percent * target_unit,
       report.vertex_cap, on_source, on_target, options.keep_going,
-      {options.insert_worst_points, options.flips});
+      refine_options(options, landmarks, T.vertices()), &renumbered);
+  for (Landmark& l : landmarks) l.vertex = renumbered[static_cast<std::size_t>(l.vertex)];
   const auto check = [&options] { correspond::check_cancel(options.keep_going); };
   check();
   report.approximation.source_max_error /= source_unit;

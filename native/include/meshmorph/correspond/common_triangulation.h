@@ -30,7 +30,8 @@ struct ApproximationReport {
   int edge_splits = 0;
   int point_insertions = 0;              // splits at a face's worst point (an input vertex or crossing)
   int edge_flips = 0;
-  int refused_splits = 0;                // midpoint splits that rounding would have folded, not made                    // toward the diagonal that follows both surfaces (edge_flips.h)
+  int refused_splits = 0;                // midpoint splits that rounding would have folded, not made
+  int edge_collapses = 0;                // vertices both shapes could do without (collapse_edges.h)
   double max_error_percent = 0;          // the bound after refining on the target, % of its bounding-box diagonal
   double source_max_error = 0;           // the same on the source, % of its diagonal
   std::size_t faces_over = 0;            // faces still over the tolerance (when the vertex cap stopped it)
