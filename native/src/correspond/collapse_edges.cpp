@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 
 #include "detail/orientation.h"
 
@@ -28,6 +29,7 @@ double quality(const std::vector<Face>& faces, const Lifting& s, const Lifting& 
 }
 
 const double kSliverSine = std::sin(5 * M_PI / 180);
+
 double area(const std::vector<Face>& faces, const Lifting& l) {
   double sum = 0;
   for (const Face& f : faces) sum += 0.5 * (l.x[f[1]] - l.x[f[0]]).cross(l.x[f[2]] - l.x[f[0]]).norm();
@@ -48,6 +50,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
   Collapses result;
   const int n = T.vertices();
   const std::size_t m = T.faces.size();
+  fixed.resize(static_cast<std::size_t>(n), 0);  // vertices made since it was set are not fixed
   std::vector<std::vector<int>> stars(static_cast<std::size_t>(n)), rings(static_cast<std::size_t>(n));
   for (std::size_t f = 0; f < m; ++f)
     for (int k = 0; k < 3; ++k) {
@@ -67,9 +70,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     for (const int f : faces) inside.insert(inside.end(), held[f].begin(), held[f].end());
     return inside;
   };
-  const auto movable = [&](int v) {
-    return !(static_cast<std::size_t>(v) < fixed.size() && fixed[v]) && (T.sphere || !T.rim[v]);
-  };
+  const auto movable = [&](int v) { return !fixed[v] && (T.sphere || !T.rim[v]); };
 
   std::vector<Collapse> found(static_cast<std::size_t>(n));
   for_each_until_cancelled(static_cast<std::size_t>(n), keep_going, [&](std::size_t vi) {
@@ -205,14 +206,14 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       source.lifted.x[next] = source.lifted.x[v];
       target.lifted.on[next] = target.lifted.on[v];
       target.lifted.x[next] = target.lifted.x[v];
-      if (static_cast<std::size_t>(v) < fixed.size()) fixed[next] = fixed[v];
+      fixed[next] = fixed[v];
       ++next;
     }
   for (auto* list : {&T.a, &T.b, &source.lifted.x, &target.lifted.x}) list->resize(static_cast<std::size_t>(next));
   if (!T.rim.empty()) T.rim.resize(static_cast<std::size_t>(next));
   source.lifted.on.resize(static_cast<std::size_t>(next));
   target.lifted.on.resize(static_cast<std::size_t>(next));
-  fixed.resize(std::min(fixed.size(), static_cast<std::size_t>(next)));
+  fixed.resize(static_cast<std::size_t>(next));
   result.face_map.assign(m, -1);
   std::size_t faces = 0;
   for (std::size_t f = 0; f < m; ++f) {
