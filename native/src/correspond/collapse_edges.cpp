@@ -134,7 +134,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     }
   });
 
-  // Applied where no vertex of either star changed before it in this sweep, those that flatten the
+  // Applied where nothing they were judged on changed before them in this sweep, those that flatten the
   // surfaces least first, while the area budget lasts.
   std::vector<const Collapse*> order;
   for (const Collapse& c : found)
@@ -152,18 +152,13 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       blocked[static_cast<std::size_t>(c.v)] = 1;  // the next sweep may have the area for it
       continue;
     }
-    bool clear = true;
-    for (const int f : stars[static_cast<std::size_t>(c.v)])
-      for (const int x : T.faces[f]) clear = clear && !touched[static_cast<std::size_t>(x)];
-    for (const int f : stars[static_cast<std::size_t>(c.u)])
-      for (const int x : T.faces[f]) clear = clear && !touched[static_cast<std::size_t>(x)];
-    if (!clear) {
+    // A collapse changes the faces and rings of v's star only; what this one was judged on (v's faces,
+    // v's and u's rings) is as it was while neither v nor u was in the star of one made before.
+    if (touched[static_cast<std::size_t>(c.v)] || touched[static_cast<std::size_t>(c.u)]) {
       blocked[static_cast<std::size_t>(c.v)] = 1;
       continue;
     }
     for (const int f : stars[static_cast<std::size_t>(c.v)])
-      for (const int x : T.faces[f]) touched[static_cast<std::size_t>(x)] = 1;
-    for (const int f : stars[static_cast<std::size_t>(c.u)])
       for (const int x : T.faces[f]) touched[static_cast<std::size_t>(x)] = 1;
     std::vector<int> kept;  // v's faces that stay, now with u, in the order patch_error saw them
     for (const int f : stars[static_cast<std::size_t>(c.v)]) {

@@ -41,7 +41,8 @@ struct AreaBudget {
 // that take v's place are positive in both domains (exact test), within both tolerances
 // (patch_error), no worse shaped than v's faces or a sliver of 5 degrees, and turn no more faces
 // against an input than v's did, and lose no more area than the budget has left (those that lose least
-// are made first; the budget is charged). Collapses whose stars overlap wait for the next sweep. T,
+// are made first; the budget is charged). A collapse whose v or u lies in the star of one made before
+// it waits for the next sweep. T,
 // both liftings and both in_T are renumbered; `fixed` too.
 Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
                          std::vector<char>& fixed, const std::vector<char>& candidates, AreaBudget& area_budget,
