@@ -173,13 +173,13 @@ double surface_area(const InputMap& input) {
   return sum;
 }
 
-double lifted_area(const CommonMesh& T, const Lifting& l) {
+}  // namespace
+
+double lifted_area(const std::vector<Face>& faces, const Lifting& l) {
   double sum = 0;
-  for (const Face& f : T.faces) sum += 0.5 * (l.x[f[1]] - l.x[f[0]]).cross(l.x[f[2]] - l.x[f[0]]).norm();
+  for (const Face& f : faces) sum += 0.5 * (l.x[f[1]] - l.x[f[0]]).cross(l.x[f[2]] - l.x[f[0]]).norm();
   return sum;
 }
-
-}  // namespace
 
 EdgeError edge_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted, int u,
                      int v) {
@@ -376,8 +376,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       // The shapes keep at least kKeptArea of their inputs' area (issue 11 asks for 1 %; the rounds after
       // the collapses move it a little either way).
       // Where they are short of it already, collapses may not make that worse.
-      AreaBudget budget{std::max(0.0, lifted_area(T, on_source) - kKeptArea * surface_area(source)),
-                        std::max(0.0, lifted_area(T, on_target) - kKeptArea * surface_area(target))};
+      AreaBudget budget{std::max(0.0, lifted_area(T.faces, on_source) - kKeptArea * surface_area(source)),
+                        std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * surface_area(target))};
       for (int sweep = 0; sweep < kCollapseSweeps; ++sweep) {
         const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
                                            {T.b, target, on_target, target_in_T, target_tolerance}, fixed,

@@ -48,13 +48,16 @@ struct EdgeError {
 EdgeError edge_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted, int u,
                      int v);
 
-// The same bound for faces not yet in T (a vertex moved, an edge collapsed): over the input vertices
+// The same bound for faces not yet in T (an edge collapsed): over the input vertices
 // `inside` (indices into the input, all lying in the faces' region of the domain) and the crossings
 // of `new_edges`; the other edges are assumed unchanged. landed[i]: the face of `faces` holding
 // inside[i]. +infinity where one of them lies in none of the faces.
 double patch_error(bool sphere, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
                    const std::vector<Face>& faces, const std::vector<int>& inside,
                    const std::vector<std::pair<int, int>>& new_edges, std::vector<int>& landed);
+
+// The area of faces of T lifted onto one input.
+double lifted_area(const std::vector<Face>& faces, const Lifting& l);
 
 // Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre.
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,

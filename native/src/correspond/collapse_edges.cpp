@@ -30,12 +30,6 @@ double quality(const std::vector<Face>& faces, const Lifting& s, const Lifting& 
 
 const double kSliverSine = std::sin(5 * M_PI / 180);
 
-double area(const std::vector<Face>& faces, const Lifting& l) {
-  double sum = 0;
-  for (const Face& f : faces) sum += 0.5 * (l.x[f[1]] - l.x[f[0]]).cross(l.x[f[2]] - l.x[f[0]]).norm();
-  return sum;
-}
-
 struct Collapse {
   int v = -1, u = -1;
   double loss_s = 0, loss_t = 0;  // lifted area lost on each surface (negative: gained)
@@ -121,8 +115,8 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       std::vector<std::pair<int, int>> new_edges;
       for (const int x : ring)
         if (x != u && !std::binary_search(ring_u.begin(), ring_u.end(), x)) new_edges.emplace_back(u, x);
-      Collapse c{v, u, area(old_faces, source.lifted) - area(faces, source.lifted),
-                 area(old_faces, target.lifted) - area(faces, target.lifted), {}, {}};
+      Collapse c{v, u, lifted_area(old_faces, source.lifted) - lifted_area(faces, source.lifted),
+                 lifted_area(old_faces, target.lifted) - lifted_area(faces, target.lifted), {}, {}};
       if (patch_error(T.sphere, T.a, source.input, source.lifted, faces, inside_s, new_edges, c.landed_s) >
           source.tolerance)
         continue;
@@ -141,7 +135,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     if (c.v >= 0) order.push_back(&c);
   // By the larger of the two losses, each relative to its surface's lifted area: collapses that gain
   // area (in hollows) come first and pay for some of those that lose it.
-  const double area_s = area(T.faces, source.lifted), area_t = area(T.faces, target.lifted);
+  const double area_s = lifted_area(T.faces, source.lifted), area_t = lifted_area(T.faces, target.lifted);
   const auto cost = [&](const Collapse* c) { return std::max(c->loss_s / area_s, c->loss_t / area_t); };
   std::stable_sort(order.begin(), order.end(), [&](const Collapse* x, const Collapse* y) { return cost(x) < cost(y); });
   std::vector<char> touched(static_cast<std::size_t>(n), 0), removed_face(m, 0), changed_face(m, 0);
