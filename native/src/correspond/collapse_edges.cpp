@@ -8,19 +8,13 @@
 #include <iterator>
 
 #include "detail/orientation.h"
+#include "detail/triangle_angles.h"
 
 namespace meshmorph::correspond {
 namespace {
 
-// The sine of a face's smallest angle (the corner between its two longer edges): it grows with the
-// angle up to 60 degrees, where a triangle's smallest corner ends, and needs no trig.
-double smallest_sine(const std::vector<Vec3>& x, const Face& f) {
-  const Vec3 e0 = x[f[1]] - x[f[0]], e1 = x[f[2]] - x[f[1]], e2 = x[f[0]] - x[f[2]];
-  std::array<double, 3> l = {e0.norm(), e1.norm(), e2.norm()};
-  std::sort(l.begin(), l.end());
-  const double denominator = l[1] * l[2];
-  return denominator > 0 ? e0.cross(e2).norm() / denominator : 0.0;
-}
+// The sine of a face's smallest angle on one lifted surface.
+double smallest_sine(const std::vector<Vec3>& x, const Face& f) { return detail::sin_smallest_angle(x[f[0]], x[f[1]], x[f[2]]); }
 
 double quality(const std::vector<Face>& faces, const Lifting& s, const Lifting& t) {
   double q = 1;

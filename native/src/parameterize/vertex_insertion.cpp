@@ -8,6 +8,7 @@
 #include <map>
 
 #include "detail/cancel_check.h"
+#include "detail/triangle_angles.h"
 #include "meshmorph/error.h"
 #include "parameterize/spherical_triangle.h"
 
@@ -35,17 +36,6 @@ void ring_faces(const OmMesh& mesh, int v0, Ring& out) {
   }
 }
 
-// The sine of the triangle's smallest angle: the angle opposite the shortest edge, between the two
-// longer edges, whose sine is twice the area over their lengths. Precise also for tiny angles (a
-// cosine rounds to 1 below about 1e-8 rad), and monotone, since the smallest angle is at most 60 deg.
-double sin_smallest_angle(const Vec3& c, const Vec3& a, const Vec3& b) {
-  const double twice_area = (a - c).cross(b - c).norm();
-  double x = (a - b).squaredNorm(), y = (b - c).squaredNorm(), z = (c - a).squaredNorm();
-  if (x > y) std::swap(x, y);
-  if (x > z) std::swap(x, z);  // y and z are now the two longer edges, squared
-  return twice_area / std::sqrt(y * z);
-}
-
 // Larger is better: the smallest sin(smallest angle) over the faces at c when every face is
 // positively oriented; -infinity when one is not.
 double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const std::vector<Vec3>& ring_points) {
@@ -54,7 +44,7 @@ double quality(const Vec3& c, const std::vector<std::array<int, 2>>& ring, const
       return -std::numeric_limits<double>::infinity();
   double worst = 1.0;
   for (std::size_t k = 0; k < ring.size(); ++k)
-    worst = std::min(worst, sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]));
+    worst = std::min(worst, detail::sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]));
   return worst;
 }
 
@@ -65,7 +55,7 @@ double quality_above(const Vec3& c, const std::vector<std::array<int, 2>>& ring,
                      double bound) {
   double worst = 1.0;
   for (std::size_t k = 0; k < ring.size(); ++k) {
-    const double s = sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]);
+    const double s = detail::sin_smallest_angle(c, ring_points[2 * k], ring_points[2 * k + 1]);
     if (s <= bound) return s;
     worst = std::min(worst, s);
   }
