@@ -174,10 +174,14 @@ def cancel_with_esc(operator, label):
     for delay in wait_for(lambda: job.outcome is not None, f"{label} to end after Esc"):
         yield delay
     ended = time.monotonic()
-    alive, ours, threads_after = job.thread.is_alive(), our_threads(), process_threads()
+    alive, ours, threads_at_end = job.thread.is_alive(), our_threads(), process_threads()
     cpu_after = cpu_seconds()
     yield 1.0
     cpu_after = cpu_seconds() - cpu_after
+    # Counted again a second later: a worker's helper thread that has handed over its result may still be
+    # ending at the moment the outcome is seen (19 against 17 once, with ctest running other tests
+    # beside it); one left behind is still there.
+    threads_after = process_threads()
 
     esc = job.outcome_at - pressed
     print(f"gui_cancel: {label}: Esc at {pressed - started:.1f} s in '{stage}' ({job.fraction:.0%}); "
@@ -186,8 +190,9 @@ def cancel_with_esc(operator, label):
           f"{job.ended_at - job.stop_told_at:.3f} s (cancel set to worker ended "
           f"{job.ended_at - job.cancel_asked_at:.3f} s), worker ended to {sorted(job.outcome)[0]} "
           f"{job.outcome_at - job.ended_at:.3f} s; key to {sorted(job.outcome)[0]} {esc:.3f} s "
-          f"(seen by the test after {ended - pressed:.3f} s); threads {threads_before} before, {threads_after} "
-          f"after; CPU {cpu_running:.2f} s in the second before Esc, {cpu_after:.2f} s in the second after",
+          f"(seen by the test after {ended - pressed:.3f} s); threads {threads_before} before, {threads_at_end} "
+          f"at the end, {threads_after} a second after; CPU {cpu_running:.2f} s in the second before Esc, "
+          f"{cpu_after:.2f} s in the second after",
           flush=True)
     assert job.outcome == {"CANCELLED"}, job.outcome
     assert job.stop_told_at is not None, "the library was never told to stop"
