@@ -59,6 +59,7 @@ add_library(meshmorph_core STATIC
   src/morph/check_landmark_order.cpp
   src/morph/check_pairs.cpp
   src/morph/morph.cpp
+  src/morph/morph_report.cpp
   src/morph/transfer_corners.cpp
   src/morph/repair_inputs.cpp
   src/warp/laplacian_warp.cpp

@@ -26,6 +26,7 @@ add_executable(meshmorph_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/transfer_corners.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/coarse_meshes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/morph/determinism.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/morph/morph_report.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/correspond/common_triangulation.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/correspond/primitive_bed.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/measure/fidelity.cpp

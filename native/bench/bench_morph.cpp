@@ -460,7 +460,7 @@ json morph_once(const Options& options, const Case& c, const Inputs& in, const M
   const meshmorph::MeshReport at1 = meshmorph::validate_mesh(result.target, result.F);
   json out = {{"seconds", wall},
               {"cpu_seconds", cpu},
-              {"report", result.report},
+              {"report", meshmorph::to_json(result.report)},
               {"source_vertices", source.V.rows()},
               {"target_vertices", target.V.rows()},
               {"valid_t0", validity(at0, c.kind)},

@@ -121,28 +121,29 @@ int run_morph(const std::vector<std::string>& words) {
     const double t = static_cast<double>(k) / static_cast<double>(frames - 1);
     write_mesh((out / name).string(), arap ? arap->at(t) : result.at(t), result.F);
   }
-  result.report["interpolation"] = interpolation;
+  nlohmann::json report = to_json(result.report);
+  report["interpolation"] = interpolation;
   if (args.has("stages")) write_stages(args.value("stages"), result.stages);
-  result.report["source_file"] = source_path;
-  result.report["target_file"] = target_path;
+  report["source_file"] = source_path;
+  report["target_file"] = target_path;
   // What reading changed, then what the repairs did (morph's own notes, when it repaired anything).
   nlohmann::json notes = {{"source", source.notes}, {"target", target.notes}};
-  if (result.report.contains("notes"))
-    for (const auto& [side, list] : result.report["notes"].items())
+  if (report.contains("notes"))
+    for (const auto& [side, list] : report["notes"].items())
       for (const auto& note : list) notes[side].push_back(note);
-  result.report["notes"] = notes;
-  write_file((out / "report.json").string(), result.report.dump(2) + '\n');
+  report["notes"] = notes;
+  write_file((out / "report.json").string(), report.dump(2) + '\n');
 
   if (args.has("json")) {
-    std::cout << result.report.dump(2) << '\n';
+    std::cout << report.dump(2) << '\n';
   } else {
     for (const auto& [side, list] : notes.items())
       for (const auto& note : list)
         std::cout << (side == "source" ? source_path : side == "target" ? target_path : out.string()) << ": "
                   << note.get<std::string>() << '\n';
     std::cout << source_path << " -> " << target_path << ": metamesh of " << result.source.rows() << " vertices and "
-              << result.F.rows() << " faces, landmark gap " << result.report["alignment"]["landmark_gap"] << ", "
-              << result.report["seconds"]["total"].get<double>() << " s; wrote " << out.string() << '\n';
+              << result.F.rows() << " faces, landmark gap " << result.report.landmark_gap << ", "
+              << result.report.seconds.at("total") << " s; wrote " << out.string() << '\n';
   }
   return kOk;
 }

@@ -32,23 +32,24 @@ int run_param(const std::vector<std::string>& words) {
   } catch (const Error& e) {
     throw InvalidMeshError(path + ": " + e.what());
   }
-  result.report["input"] = path;
-  result.report["notes"] = input.notes;
+  nlohmann::json report = to_json(result.report);
+  report["input"] = path;
+  report["notes"] = input.notes;
   write_mesh(out_path, result.P, input.mesh.F);
   if (args.has("report")) {
-    write_file(args.value("report"), result.report.dump(2) + '\n');
+    write_file(args.value("report"), report.dump(2) + '\n');
   }
   if (args.has("json")) {
-    std::cout << result.report.dump(2) << '\n';
+    std::cout << report.dump(2) << '\n';
   } else {
-    const auto& r = result.report;
-    std::cout << path << ": " << r["method"].get<std::string>() << " map onto the " << r["domain"].get<std::string>()
-              << ", " << r["flipped_faces"] << " flipped and " << r["degenerate_faces"] << " degenerate faces, "
-              << r["distortion"].dump() << ", " << r["seconds"].get<double>() << " s; wrote " << out_path << '\n';
+    std::cout << path << ": " << to_string(result.report.method) << " map onto the "
+              << (result.report.disk ? "disk" : "sphere") << ", " << result.report.flipped_faces << " flipped and "
+              << result.report.degenerate_faces << " degenerate faces, " << report["distortion"].dump() << ", "
+              << result.report.seconds << " s; wrote " << out_path << '\n';
   }
   if (!result.valid) {
     std::cerr << "meshmorph: " << path << ": the " << to_string(method) << " map folds ("
-              << result.report["flipped_faces"] << " flipped, " << result.report["degenerate_faces"]
+              << result.report.flipped_faces << " flipped, " << result.report.degenerate_faces
               << " degenerate faces); written for comparison only\n";
     return kFolded;
   }

@@ -75,7 +75,7 @@ void bind_morph(py::module_& m) {
         out["target"] = std::move(result.target);
         out["on_source"] = points_to_python(result.on_source);
         out["on_target"] = points_to_python(result.on_target);
-        out["report"] = to_python(result.report);
+        out["report"] = to_python(to_json(result.report));
         if (stages) {
           py::dict kept;
           for (MorphStage& stage : result.stages) {

@@ -32,7 +32,7 @@ void bind_parameterize(py::module_& m) {
           py::gil_scoped_release release;
           result = parameterize(V, F, chosen);
         }
-        return py::make_tuple(std::move(result.P), to_python(result.report));
+        return py::make_tuple(std::move(result.P), to_python(to_json(result.report)));
       },
       py::arg("V"), py::arg("F"), py::arg("method") = "default",
       "Maps onto the disk or sphere and measures the map; returns (P #Vx3, report dict).");

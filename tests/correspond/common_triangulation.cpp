@@ -42,14 +42,15 @@ TriangleMesh cube() {
 }
 
 void expect_certified(const MorphResult& r) {
-  const auto& c = r.report["correspondence"];
-  EXPECT_TRUE(c["fold_free"]["source_domain"].get<bool>());
-  EXPECT_TRUE(c["fold_free"]["target_domain"].get<bool>());
-  for (const char* phase : {"landmarks", "distortion"}) {  // and after each phase before the last
-    EXPECT_TRUE(c[phase]["fold_free"]["source_domain"].get<bool>()) << phase;
-    EXPECT_TRUE(c[phase]["fold_free"]["target_domain"].get<bool>()) << phase;
+  ASSERT_TRUE(r.report.correspondence.has_value());
+  const CommonTriangulationReport& c = *r.report.correspondence;
+  EXPECT_TRUE(c.fold_free_source);
+  EXPECT_TRUE(c.fold_free_target);
+  for (const CorrespondPhaseReport* phase : {&c.landmarks, &c.distortion}) {  // and after each phase before the last
+    EXPECT_TRUE(phase->fold_free_source) << (phase == &c.landmarks ? "landmarks" : "distortion");
+    EXPECT_TRUE(phase->fold_free_target) << (phase == &c.landmarks ? "landmarks" : "distortion");
   }
-  EXPECT_EQ(c["landmarks"]["landmark_error"].get<double>(), 0.0);
+  EXPECT_EQ(c.landmarks.landmark_error, 0.0);
 }
 
 TEST(CommonTriangulation, IdenticalInputsWithExactPairsGiveTheIdentity) {
@@ -71,7 +72,7 @@ TEST(CommonTriangulation, OnePairOnIdenticalInputsIsTheIdentityToo) {
   EXPECT_LT(measure_fidelity(r.target, r.F, ico.V, ico.F).hausdorff_percent, 1e-4);
   // The map between the domains is a rotation: nothing for the distortion phase to relax (a Newton step
   // there costs seconds on a 150,000-vertex map and changes nothing).
-  EXPECT_EQ(r.report["correspondence"]["distortion"]["iterations"].get<int>(), 0);
+  EXPECT_EQ(r.report.correspondence->distortion.iterations, 0);
 }
 
 TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {
@@ -120,8 +121,7 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
   EXPECT_NEAR(at1.area_ratio, 1.0, 0.01);
   // Fewer vertices than the two inputs have together: the refinement inserts points on each input in
   // turn, and the collapses take out those both shapes can do without (1.48 times the sum without them).
-  const auto& approximation = r.report["correspondence"]["approximation"];
-  EXPECT_GT(approximation["edge_collapses"].get<int>(), 0);
+  EXPECT_GT(r.report.correspondence->approximation.edge_collapses, 0);
   EXPECT_LE(r.source.rows(), cow.V.rows() + tri.V.rows());
   // And few slivers on either surface: under 2 % of the faces have a corner under 1 degree (3.8 % and
   // 1.7 % without the collapses).

@@ -221,10 +221,9 @@ std::string run_case(const Primitive& sp, const Primitive& tp, std::size_t n) {
   try {
     const MorphResult r = morph(s.V, s.F, t.V, t.F, pairs, options);
     vertices = static_cast<std::size_t>(r.source.rows());
-    const auto& c = r.report["correspondence"];
-    if (!c["fold_free"]["source_domain"].get<bool>() || !c["fold_free"]["target_domain"].get<bool>())
-      problem << "not certified fold-free; ";
-    if (c["landmarks"]["landmark_error"].get<double>() != 0.0) problem << "landmarks not exact; ";
+    const CommonTriangulationReport& c = r.report.correspondence.value();
+    if (!c.fold_free_source || !c.fold_free_target) problem << "not certified fold-free; ";
+    if (c.landmarks.landmark_error != 0.0) problem << "landmarks not exact; ";
     if (vertices >= 10000) problem << vertices << " vertices; ";
     if (identical) {
       // 1e-6 of the diagonal is 1e-4 %.

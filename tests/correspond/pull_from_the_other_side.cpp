@@ -61,11 +61,11 @@ TEST(PullFromTheOtherSide, TheGroundTruthCowWithFiftyLandmarksMorphsWithEachShap
   MorphOptions options;
   options.method = MorphMethod::kCommon;
   const MorphResult r = morph(cow.V, cow.F, deformed.V, deformed.F, pairs, options);
-  const nlohmann::json& c = r.report["correspondence"];
-  std::cout << "started on the target: " << c["started_on_target"] << ", " << r.source.rows() << " vertices\n";
-  EXPECT_EQ(c["fold_free"]["source_domain"], true);
-  EXPECT_EQ(c["fold_free"]["target_domain"], true);
-  EXPECT_EQ(r.report["alignment"]["landmark_gap"], 0.0);
+  const CommonTriangulationReport& c = r.report.correspondence.value();
+  std::cout << "started on the target: " << c.started_on_target << ", " << r.source.rows() << " vertices\n";
+  EXPECT_TRUE(c.fold_free_source);
+  EXPECT_TRUE(c.fold_free_target);
+  EXPECT_EQ(r.report.landmark_gap, 0.0);
   // t = 0 on the cow and t = 1 on its deformed copy, each within the tolerance (0.25 % of the
   // diagonal, with room for rounding); the two surfaces are up to ~10 % apart, so exchanged ends fail.
   const double diagonal = (cow.V.colwise().maxCoeff() - cow.V.colwise().minCoeff()).norm();

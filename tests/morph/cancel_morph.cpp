@@ -119,7 +119,7 @@ void cancel_at_twenty_moments(MorphMethod method, const std::vector<std::string>
     MorphOptions options;
     options.method = method;
     const MorphResult full = morph(source.V, source.F, target.V, target.F, pairs, options);
-    for (const auto& s : stages) seconds[s] = full.report["seconds"][s].get<double>();
+    for (const auto& s : stages) seconds[s] = full.report.seconds.at(s);
     std::printf("full morph %.1f s:", std::chrono::duration<double>(Clock::now() - start).count());
     for (const auto& s : stages) std::printf(" %s %.2f s", s.c_str(), seconds[s]);
     std::printf("\n");

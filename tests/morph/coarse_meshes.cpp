@@ -143,8 +143,8 @@ nlohmann::json expect_outcome(const TriangleMesh& s, const TriangleMesh& t, cons
     const Topology kind = validate_mesh(s.V, s.F).topology;
     EXPECT_EQ(validate_mesh(m.source, m.F).topology, kind) << "t = 0";
     EXPECT_EQ(validate_mesh(m.target, m.F).topology, kind) << "t = 1";
-    EXPECT_LT(m.report["approximation"]["target_hausdorff_percent"].get<double>(), 1e-6);
-    report = m.report;
+    EXPECT_LT(m.report.target_hausdorff_percent, 1e-6);
+    report = to_json(m.report);
   } catch (const InvalidPairsError& e) {
     got = Outcome::kInvalidPairs, message = e.what();
   } catch (const InvalidMeshError& e) {
@@ -263,7 +263,7 @@ TEST(CoarseMeshes, SwappedTargetsAreRefusedInOneLine) {
 TEST(CoarseMeshes, ScaleDoesNotMatter) {
   const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");
   const std::vector<FeaturePair> pairs{{0, 0, "a"}, {1000, 1000, "b"}, {2000, 2000, "c"}};
-  const nlohmann::json plain = morph(cow.V, cow.F, tri.V, tri.F, pairs, thesis()).report;
+  const nlohmann::json plain = to_json(morph(cow.V, cow.F, tri.V, tri.F, pairs, thesis()).report);
   for (const double scale : {1e-6, 1e6}) {
     const MatrixX3d V = scale * cow.V;
     const nlohmann::json scaled =

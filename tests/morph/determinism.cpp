@@ -27,7 +27,7 @@ TEST(Determinism, TheSameMorphTwiceIsBitIdentical) {
   EXPECT_TRUE(same_bytes(first.F, second.F));
   EXPECT_TRUE(same_bytes(first.source, second.source));
   EXPECT_TRUE(same_bytes(first.target, second.target));
-  EXPECT_EQ(first.report["metamesh"], second.report["metamesh"]);
+  EXPECT_EQ(to_json(first.report)["metamesh"], to_json(second.report)["metamesh"]);
 }
 
 }  // namespace

@@ -108,18 +108,18 @@ void expect_disk_morph(const TriangleMesh& source, const TriangleMesh& target, c
   MorphOptions thesis;
   thesis.method = MorphMethod::kThesis;
   const MorphResult m = morph(source.V, source.F, target.V, target.F, pairs, thesis);
-  EXPECT_EQ(m.report["domain"], "disk");
+  EXPECT_EQ(m.report.domain, Topology::kDisk);
   ASSERT_EQ(m.source.rows(), m.target.rows());
 
   expect_valid_disk(m.source, m.F, "t = 0");
   expect_valid_disk(m.target, m.F, "t = 1");
 
   // t = 0 approximates the source within half a percent of its diagonal (the bound).
-  EXPECT_LT(m.report["approximation"]["source_hausdorff_percent"].get<double>(), 0.5);
+  EXPECT_LT(m.report.source_hausdorff_percent, 0.5);
 
   // t = 1 reproduces the target: its vertices and points on its edges, so the distance is round-off.
   EXPECT_LT(hausdorff_percent(m.target, m.F, target.V, target.F), 1e-6);
-  EXPECT_LT(m.report["approximation"]["target_hausdorff_percent"].get<double>(), 1e-6);
+  EXPECT_LT(m.report.target_hausdorff_percent, 1e-6);
 
   // Features correspond: the metamesh vertex at a target feature (t = 1) lies on the source feature at
   // t = 0, within 0.1 % of the source's diagonal.

@@ -36,16 +36,17 @@ void expect_pairs_meet(const MorphResult& m, const TriangleMesh& source, const T
 }
 
 bool has_note(const MorphResult& m, const char* side, const std::string& words) {
-  if (!m.report.contains("notes")) return false;
-  for (const auto& note : m.report["notes"][side])
-    if (note.get<std::string>().find(words) != std::string::npos) return true;
+  if (!m.report.repair) return false;
+  for (const std::string& note : std::string(side) == "source" ? m.report.repair->source_notes : m.report.repair->target_notes)
+    if (note.find(words) != std::string::npos) return true;
   return false;
 }
 
 TEST(MorphRepaired, CleanInputsGetNoRepairReport) {
   const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");
   const MorphResult m = morph(cow.V, cow.F, tri.V, tri.F, kCowTriceratops);
-  EXPECT_FALSE(m.report.contains("repair"));
+  EXPECT_FALSE(m.report.repair.has_value());
+  EXPECT_FALSE(to_json(m.report).contains("repair"));
 }
 
 TEST(MorphRepaired, AnInsideOutSourceIsTurnedOutwardAndMorphs) {
@@ -130,7 +131,8 @@ TEST(MorphRepaired, HolesAreRefusedUnlessFillingIsAskedFor) {
   fill.repair = parse_repair_level("fill-holes");
   const MorphResult m = morph(cow.V, cow.F, tri.V, tri.F, kCowTriceratops, fill);
   EXPECT_TRUE(has_note(m, "source", "filled 3 of its 3 holes"));
-  EXPECT_EQ(m.report["repair"]["dropped_faces"], 0);  // the target has no filled faces
+  ASSERT_TRUE(m.report.repair.has_value());
+  EXPECT_EQ(m.report.repair->dropped_faces, 0u);  // the target has no filled faces
   expect_pairs_meet(m, cow, tri, kCowTriceratops);
 }
 
@@ -141,8 +143,12 @@ TEST(MorphRepaired, FacesFilledAtBothEndsAreDropped) {
   MorphOptions fill;
   fill.repair = parse_repair_level("fill-holes");
   const MorphResult m = morph(cow.V, cow.F, cow.V, cow.F, pairs, fill);
-  EXPECT_GT(m.report["repair"]["dropped_faces"].get<int>(), 0);
-  EXPECT_TRUE(m.report["notes"].contains("result"));
+  ASSERT_TRUE(m.report.repair.has_value());
+  EXPECT_GT(m.report.repair->dropped_faces, 0u);
+  EXPECT_FALSE(m.report.repair->result_notes.empty());
+  EXPECT_TRUE(to_json(m.report)["notes"].contains("result"));
+  EXPECT_EQ(m.report.metamesh.faces, m.F.rows());
+  EXPECT_EQ(m.report.metamesh.vertices, m.source.rows());
   const MeshReport result = validate_mesh(m.source, m.F);
   EXPECT_EQ(result.boundary_loops, 3u);
   EXPECT_EQ(result.components, 1u);

@@ -108,7 +108,7 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     return [&options, fraction, stage] { return options.progress(fraction, stage); };
   };
   MorphResult result;
-  nlohmann::json& r = result.report;
+  MorphReport& r = result.report;
 
   report_progress(0.0, "validate");
   auto t = Clock::now();
@@ -121,11 +121,11 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
                     "the source is ", to_string(source_mesh.topology), "-like but the target is ",
                     to_string(target_mesh.topology), "-like; both must be closed or both disk-like");
   const WarpDomain domain = source_mesh.topology == Topology::kSphere ? WarpDomain::kSphere : WarpDomain::kDisk;
-  r["domain"] = to_string(source_mesh.topology);
-  r["input"] = {{"source", {{"vertices", Vs.rows()}, {"faces", Fs.rows()}}},
-                {"target", {{"vertices", Vt.rows()}, {"faces", Ft.rows()}}}};
+  r.domain = source_mesh.topology;
+  r.source_input = {Vs.rows(), Fs.rows()};
+  r.target_input = {Vt.rows(), Ft.rows()};
   check_pairs(pairs, Fs, Vs.rows(), Ft, Vt.rows(), domain == WarpDomain::kDisk);
-  r["seconds"]["validate"] = since(t);
+  r.seconds["validate"] = since(t);
 
   // A mesh of a few large faces (a cube, a tetrahedron) is first subdivided in 3D, which keeps its
   // surface and its vertex indices exactly. The common method lifts through the maps by central
@@ -142,8 +142,9 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     int source_levels = 0, target_levels = 0;
     const TriangleMesh s = finer(Vs, Fs, source_levels), tt = finer(Vt, Ft, target_levels);
     MorphResult finer_result = morph(s.V, s.F, tt.V, tt.F, pairs, options);
-    finer_result.report["subdivided"] = {{"source_levels", source_levels}, {"target_levels", target_levels}};
-    finer_result.report["input"] = r["input"];
+    finer_result.report.subdivided = {source_levels, target_levels};
+    finer_result.report.source_input = r.source_input;
+    finer_result.report.target_input = r.target_input;
     to_unsubdivided(finer_result.on_source, source_levels);
     to_unsubdivided(finer_result.on_target, target_levels);
     return finer_result;
@@ -154,10 +155,8 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     // target (left and right swapped) is refused here, before the heavy work. The thesis path refuses
     // in its warp.
     t = Clock::now();
-    const LandmarkOrderReport order = check_landmark_order(pairs, Vs, Fs, Vt, Ft, domain);
-    r["landmark_order"] = {{"judged_triples", order.judged_triples}, {"reversed_triples", order.reversed_triples},
-                           {"worst_share", order.worst_share}};
-    r["seconds"]["landmark_order"] = since(t);
+    r.landmark_order = check_landmark_order(pairs, Vs, Fs, Vt, Ft, domain);
+    r.seconds["landmark_order"] = since(t);
   }
 
   report_progress(0.1, "parameterize");
@@ -174,11 +173,13 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     throw;
   }
   const Parameterization target_map = target_job.get();
-  r["seconds"]["parameterize"] = since(t);
-  r["parameterization"] = {{"source", source_map.report}, {"target", target_map.report}};
+  r.seconds["parameterize"] = since(t);
+  r.source_map = source_map.report;
+  r.target_map = target_map.report;
   MESHMORPH_REQUIRE(source_map.valid && target_map.valid, Error, "a parameterization folded");
 
-  r["method"] = to_string(options.method);
+  r.method = options.method;
+  r.pairs = pairs.size();
   MatrixX3d source_shape, target_shape;
   if (options.method == MorphMethod::kCommon) {
     report_progress(0.7, "correspond");
@@ -187,11 +188,11 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     common.keep_going = [&] { return !options.progress || options.progress(0.8, "correspond"); };
     CommonTriangulation T =
         build_common_triangulation(Vs, Fs, source_map.P, Vt, Ft, target_map.P, domain, pairs, common);
-    r["seconds"]["correspond"] = since(t);
-    r["correspondence"] = to_json(T.report);
-    r["alignment"] = {{"pairs", pairs.size()}, {"landmark_gap", T.report.landmarks.landmark_error}};
-    r["metamesh"] = {{"vertices", T.source.rows()}, {"faces", T.F.rows()},
-                     {"tolerance_percent", options.common.tolerance_percent}};
+    r.seconds["correspond"] = since(t);
+    r.correspondence = T.report;
+    r.landmark_gap = T.report.landmarks.landmark_error;
+    r.metamesh = {T.source.rows(), T.F.rows()};
+    r.tolerance_percent = options.common.tolerance_percent;
     if (options.keep_stages) {
       keep_stages("source", Vs, Fs, source_map, nullptr, result.stages);
       keep_stages("target", Vt, Ft, target_map, nullptr, result.stages);
@@ -220,28 +221,25 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
     AlignOptions align = options.align;
     align.keep_going = keep_going_at(0.7, "align");
     const AlignResult aligned = align_features(source_map.P, Fs, target_map.P, Ft, domain, pairs, align);
-    r["seconds"]["align"] = since(t);
+    r.seconds["align"] = since(t);
     if (options.keep_stages) {
       keep_stages("source", Vs, Fs, source_map, &aligned.source, result.stages);
       keep_stages("target", Vt, Ft, target_map, &aligned.target, result.stages);
     }
-    r["alignment"] = {{"pairs", pairs.size()},
-                      {"landmark_gap", aligned.landmark_gap},
-                      {"source", to_json(aligned.source_report)},
-                      {"target", to_json(aligned.target_report)}};
+    r.landmark_gap = aligned.landmark_gap;
+    r.source_warp = aligned.source_report;
+    r.target_warp = aligned.target_report;
 
     report_progress(0.85, "metamesh");
     t = Clock::now();
     MetameshOptions metamesh = options.metamesh;
     metamesh.keep_going = keep_going_at(0.85, "metamesh");
     PseudoMetamesh mm = build_pseudo_metamesh(Vs, Fs, aligned.source, Vt, Ft, aligned.target, domain, metamesh);
-    r["seconds"]["metamesh"] = since(t);
-    r["metamesh"] = {{"vertices", mm.param.rows()}, {"faces", mm.F.rows()},     {"max_split_depth", mm.max_depth},
-                     {"crowded_faces", mm.crowded_faces}, {"inserted_vertices", mm.inserted_vertices},
-                     {"error_splits", mm.error_splits},
-                     {"coarse_faces", mm.coarse_faces}, {"max_error_percent", options.metamesh.max_error_percent},
-                     {"red_splits", mm.red_splits}, {"green_splits", mm.green_splits},
-                     {"blue_splits", mm.blue_splits}};
+    r.seconds["metamesh"] = since(t);
+    r.metamesh = {mm.param.rows(), mm.F.rows()};
+    r.thesis_metamesh = ThesisMetameshReport{mm.max_depth,     mm.crowded_faces, mm.inserted_vertices,
+                                             mm.error_splits,  mm.coarse_faces,  mm.red_splits,
+                                             mm.green_splits,  mm.blue_splits,   options.metamesh.max_error_percent};
     result.F = std::move(mm.F);
     result.on_source = std::move(mm.on_source);
     result.on_target = closest_points(mm.target, Vt, Ft);
@@ -257,11 +255,12 @@ MorphResult morph(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& 
   auto source_error = std::async(std::launch::async,
                                  [&] { return hausdorff_percent(source_shape, result.F, Vs, Fs, keep_measuring); });
   const double target_error = hausdorff_percent(target_shape, result.F, Vt, Ft, keep_measuring);
-  r["approximation"] = {{"source_hausdorff_percent", source_error.get()}, {"target_hausdorff_percent", target_error}};
-  r["seconds"]["measure"] = since(t);
+  r.source_hausdorff_percent = source_error.get();
+  r.target_hausdorff_percent = target_error;
+  r.seconds["measure"] = since(t);
   result.source = std::move(source_shape);
   result.target = std::move(target_shape);
-  r["seconds"]["total"] = since(start);
+  r.seconds["total"] = since(start);
   report_progress(1.0, "done");
   return result;
 }

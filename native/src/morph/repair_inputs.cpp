@@ -115,21 +115,23 @@ MorphResult morph_repaired(const RepairedInputs& inputs, Eigen::Index source_ver
     }
     throw InvalidMeshError(message);
   }
-  nlohmann::json& r = result.report;
-  r["input"] = {{"source", {{"vertices", source_vertices}, {"faces", source_faces}}},
-                {"target", {{"vertices", target_vertices}, {"faces", target_faces}}}};
-  r["repaired"] = {{"source", {{"vertices", inputs.source.V.rows()}, {"faces", inputs.source.F.rows()}}},
-                   {"target", {{"vertices", inputs.target.V.rows()}, {"faces", inputs.target.F.rows()}}}};
-  r["repair"] = {{"source", to_json(inputs.source.report)}, {"target", to_json(inputs.target.report)}};
-  const std::size_t dropped = drop_faces_filled_at_both_ends(result, inputs.source, inputs.target);
-  r["repair"]["dropped_faces"] = dropped;
-  r["notes"] = {{"source", inputs.source.report.notes}, {"target", inputs.target.report.notes}};
-  if (dropped) {
-    r["notes"]["result"] = {detail::concat("dropped ", dropped, dropped == 1 ? " face" : " faces",
-                                           " that lie in filled holes at both ends")};
-    r["metamesh"]["faces"] = result.F.rows();
-    r["metamesh"]["vertices"] = result.source.rows();
+  MorphReport& r = result.report;
+  r.source_input = {source_vertices, source_faces};
+  r.target_input = {target_vertices, target_faces};
+  InputRepairReport repair;
+  repair.source = {inputs.source.V.rows(), inputs.source.F.rows()};
+  repair.target = {inputs.target.V.rows(), inputs.target.F.rows()};
+  repair.source_steps = inputs.source.report;
+  repair.target_steps = inputs.target.report;
+  repair.dropped_faces = drop_faces_filled_at_both_ends(result, inputs.source, inputs.target);
+  repair.source_notes = inputs.source.report.notes;
+  repair.target_notes = inputs.target.report.notes;
+  if (repair.dropped_faces) {
+    repair.result_notes = {detail::concat("dropped ", repair.dropped_faces, repair.dropped_faces == 1 ? " face" : " faces",
+                                          " that lie in filled holes at both ends")};
+    r.metamesh = {result.source.rows(), result.F.rows()};
   }
+  r.repair = std::move(repair);
   // The stages are of the repaired meshes: each says which input vertex every vertex of it is.
   for (MorphStage& stage : result.stages) {
     if (stage.name.rfind("common", 0) == 0) continue;

@@ -22,11 +22,11 @@ struct RepairedInputs {
 RepairedInputs repair_inputs(const VerticesRef& Vs, const FacesRef& Fs, const VerticesRef& Vt, const FacesRef& Ft,
                              const std::vector<FeaturePair>& pairs, const RepairOptions& options);
 
-// The morph of repaired inputs, as morph() returns it for the originals: the report gets "repair" (each
-// side's counts), "notes" ({"source": ["welded 24 duplicate vertices ...", ...], "target": [...], and
-// "result" when faces were dropped}), "input" the originals' counts; faces that lie in filled faces at both ends are dropped (a hole of both inputs stays a
-// hole); the stages' index is the input's again (-1 for fill vertices), and the maps, which are in the
-// repaired meshes' order, get one too.
+// The morph of repaired inputs, as morph() returns it for the originals: the report gets `repair` (each
+// side's counts and notes, "welded 24 duplicate vertices ...", and result_notes when faces were
+// dropped), and the input counts are the originals'; faces that lie in filled faces at both ends are
+// dropped (a hole of both inputs stays a hole); the stages' index is the input's again (-1 for fill
+// vertices), and the maps, which are in the repaired meshes' order, get one too.
 // @param[in] run  morph() of the repaired inputs with the repairs off
 MorphResult morph_repaired(const RepairedInputs& inputs, Eigen::Index source_vertices, Eigen::Index source_faces,
                            Eigen::Index target_vertices, Eigen::Index target_faces,

@@ -60,6 +60,31 @@ const char* to_string(ParamMethod method) {
   return "default";
 }
 
+nlohmann::json to_json(const ParameterizationReport& r) {
+  nlohmann::json j = {{"method", to_string(r.method)},
+                      {"domain", r.disk ? "disk" : "sphere"},
+                      {"vertices", r.vertices},
+                      {"faces", r.faces},
+                      {"flipped_faces", r.flipped_faces},
+                      {"degenerate_faces", r.degenerate_faces},
+                      {"valid", r.valid},
+                      {"seconds", r.seconds}};
+  if (r.disk) {
+    j["boundary_vertices"] = r.boundary_vertices;
+    j["distortion"] = {{"D_A", r.disk_distortion.angle}, {"D_S", r.disk_distortion.area},
+                       {"D_L_squared", r.disk_distortion.length}};
+  } else {
+    j["total_signed_area"] = r.total_signed_area;
+    j["distortion"] = {{"AD", r.sphere_distortion.angle}, {"SD", r.sphere_distortion.area}};
+    j["route"] = r.route;
+    j["coarse_vertices"] = r.coarse_vertices;
+    j["inserted_by_candidates"] = r.inserted_by_candidates;
+    j["inserted_by_bisector"] = r.inserted_by_bisector;
+    j["seconds_by_step"] = {{"simplify", r.seconds_simplify}, {"flatten", r.seconds_flatten}, {"insert", r.seconds_insert}};
+  }
+  return j;
+}
+
 Parameterization parameterize(const VerticesRef& V, const FacesRef& F, ParamMethod method,
                               const std::function<bool()>& keep_going) {
   return parameterize(V, F, validate_mesh(V, F), method, keep_going);
@@ -76,20 +101,19 @@ Parameterization parameterize(const VerticesRef& V, const FacesRef& F, const Mes
                     ", but this mesh is ", disk ? "disk-like" : "closed");
 
   Parameterization out;
-  nlohmann::json& r = out.report;
-  r["method"] = to_string(method);
-  r["domain"] = disk ? "disk" : "sphere";
-  r["vertices"] = V.rows();
-  r["faces"] = F.rows();
+  ParameterizationReport& r = out.report;
+  r.method = method;
+  r.disk = disk;
+  r.vertices = V.rows();
+  r.faces = F.rows();
   if (disk) {
     const DiskMap map = map_to_disk(V, F, disk_weights(method));
     out.P = MatrixX3d::Zero(V.rows(), 3);
     out.P.leftCols(2) = map.uv;
-    const DiskDistortion d = disk_distortion(V, F, map.uv);
-    r["flipped_faces"] = map.flipped_faces;
-    r["degenerate_faces"] = map.degenerate_faces;
-    r["boundary_vertices"] = map.boundary.size();
-    r["distortion"] = {{"D_A", d.angle}, {"D_S", d.area}, {"D_L_squared", d.length}};
+    r.disk_distortion = disk_distortion(V, F, map.uv);
+    r.flipped_faces = map.flipped_faces;
+    r.degenerate_faces = map.degenerate_faces;
+    r.boundary_vertices = map.boundary.size();
     out.valid = map.flipped_faces == 0 && map.degenerate_faces == 0;
   } else {
     SphereMapOptions options;
@@ -98,24 +122,24 @@ Parameterization parameterize(const VerticesRef& V, const FacesRef& F, const Mes
     options.keep_going = keep_going;
     options.validated = true;
     SphereMap map = map_to_sphere(V, F, options);
-    const SphereDistortion d = sphere_distortion(V, F, map.S);
-    r["flipped_faces"] = map.validity.flipped_faces;
-    r["degenerate_faces"] = map.validity.degenerate_faces;
-    r["total_signed_area"] = map.validity.total_signed_area;
-    r["distortion"] = {{"AD", d.angle}, {"SD", d.area}};
-    r["route"] = map.route;
-    r["coarse_vertices"] = map.coarse_vertices;
-    r["inserted_by_candidates"] = map.inserted_by_candidates;
-    r["inserted_by_bisector"] = map.inserted_by_bisector;
-    r["seconds_by_step"] = {{"simplify", map.seconds_simplify}, {"flatten", map.seconds_flatten},
-                            {"insert", map.seconds_insert}};
+    r.sphere_distortion = sphere_distortion(V, F, map.S);
+    r.flipped_faces = map.validity.flipped_faces;
+    r.degenerate_faces = map.validity.degenerate_faces;
+    r.total_signed_area = map.validity.total_signed_area;
+    r.route = map.route;
+    r.coarse_vertices = map.coarse_vertices;
+    r.inserted_by_candidates = map.inserted_by_candidates;
+    r.inserted_by_bisector = map.inserted_by_bisector;
+    r.seconds_simplify = map.seconds_simplify;
+    r.seconds_flatten = map.seconds_flatten;
+    r.seconds_insert = map.seconds_insert;
     out.valid = map.validity.valid();
     out.P = std::move(map.S);
     out.simplified_faces = std::move(map.simplified_faces);
     out.simplified_index = std::move(map.simplified_index);
   }
-  r["valid"] = out.valid;
-  r["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.valid = out.valid;
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 
