@@ -130,6 +130,41 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
     EXPECT_LE(static_cast<double>(end->min_angle_histogram.front()), 0.02 * static_cast<double>(r.F.rows()));
 }
 
+TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh cow = read_mesh(data + "/cow.off").mesh, tri = read_mesh(data + "/triceratops.off").mesh;
+  const std::vector<FeaturePair> pairs = {{1156, 409, "snout"},           {2334, 2148, "tail"},
+                                          {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
+                                          {2255, 1342, "hind right foot"},  {901, 1263, "hind left foot"},
+                                          {1294, 1181, "horn"}};
+  MorphOptions options;
+  options.method = MorphMethod::kCommon;
+  options.common.flip_faces_against = false;
+  const MorphResult without = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
+  options.common.flip_faces_against = true;
+  const MorphResult with = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
+  expect_certified(with);
+  const ApproximationReport &a = with.report.correspondence->approximation,
+                            &b = without.report.correspondence->approximation;
+  std::cout << "faces facing against (source + target): " << b.source_faces_facing_against << " + "
+            << b.faces_facing_against << " without the flips, " << a.source_faces_facing_against << " + "
+            << a.faces_facing_against << " with them\n";
+  EXPECT_LT(a.source_faces_facing_against + a.faces_facing_against,
+            b.source_faces_facing_against + b.faces_facing_against);
+  EXPECT_EQ(with.F.rows(), without.F.rows());  // flips only
+  EXPECT_LE(a.source_max_error, 0.25);
+  EXPECT_LE(a.max_error_percent, 0.25);
+  // Measured densely as well (faces against by the closest point rather than through the map).
+  for (const bool at_source : {true, false}) {
+    const auto fidelity = [&](const MorphResult& r) {
+      return at_source ? measure_fidelity(r.source, r.F, cow.V, cow.F) : measure_fidelity(r.target, r.F, tri.V, tri.F);
+    };
+    const Fidelity f = fidelity(with), g = fidelity(without);
+    EXPECT_LE(f.hausdorff_percent, 0.26) << at_source;
+    EXPECT_LE(f.facing_against, g.facing_against) << at_source;
+  }
+}
+
 TEST(CommonTriangulation, DisksGiveAValidDiskWithinTheToleranceAtBothEnds) {
   const std::string data = MESHMORPH_DATA_DIR;
   const TriangleMesh nefertiti = read_mesh(data + "/nefertiti.off").mesh, lion = read_mesh(data + "/lion-head.off").mesh;

@@ -32,6 +32,16 @@ struct Lifting {
   std::vector<Vec3> x;
 };
 
+// One input as the approximation phase holds it: T's embedding in its domain, T lifted onto it, the
+// face of T holding each of its vertices, and its tolerance.
+struct ApproximatedSide {
+  const std::vector<Vec3>& E;
+  const InputMap& input;
+  Lifting& lifted;
+  std::vector<int>& in_T;
+  double tolerance;
+};
+
 // Lifts the vertices of T that l does not hold yet through their embedding E (T.a or T.b) onto the
 // input; l.on[i].face, where given, is the face its search starts from.
 void lift(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, Lifting& l,
@@ -70,6 +80,8 @@ struct RefineOptions {
   // (collapse_edges.h), and the faces that changed are refined again.
   int collapse_passes = 2;
   std::vector<char> fixed;  // vertices that never move: the landmarks
+  // At the end, flip the edges of faces that face against an input where fewer then do (edge_flips.h).
+  bool flip_faces_against = true;
 };
 
 // Refines T until every face is within its tolerance of both inputs by the bound above (in each

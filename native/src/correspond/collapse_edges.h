@@ -10,16 +10,6 @@
 
 namespace meshmorph::correspond {
 
-// One input as the approximation phase holds it: T's embedding in its domain, T lifted onto it, the
-// face of T holding each of its vertices, and its tolerance.
-struct ApproximatedSide {
-  const std::vector<Vec3>& E;
-  const InputMap& input;
-  Lifting& lifted;
-  std::vector<int>& in_T;
-  double tolerance;
-};
-
 struct Collapses {
   int count = 0;
   std::vector<int> vertex_map;  // old vertex -> new, -1 for one collapsed away (empty: nothing changed)

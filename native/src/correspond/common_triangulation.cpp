@@ -145,6 +145,7 @@ correspond::RefineOptions refine_options(const CommonTriangulationOptions& optio
   correspond::RefineOptions r;
   r.insert_worst_points = options.insert_worst_points;
   r.flips = options.flips;
+  r.flip_faces_against = options.flip_faces_against;
   r.fixed.assign(static_cast<std::size_t>(vertices), 0);
   for (const Landmark& l : landmarks) r.fixed[static_cast<std::size_t>(l.vertex)] = 1;
   return r;

@@ -108,6 +108,79 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
   return flips;
 }
 
+int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
+                       double largest_error[2], const KeepGoing& keep_going) {
+  constexpr int kSweeps = 3;
+  constexpr double kSmallestAngle = 5 * M_PI / 180, kSmallestSurfaceAngle = 1 * M_PI / 180;
+  const ApproximatedSide* sides[2] = {&source, &target};
+  int flips = 0;
+  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+    check_cancel(keep_going);
+    // Per face, the input vertices it holds and whether it faces against each input.
+    std::vector<std::vector<int>> held[2];
+    std::vector<char> against[2];
+    for (int s = 0; s < 2; ++s) {
+      held[s].assign(T.faces.size(), {});
+      for (std::size_t j = 0; j < sides[s]->in_T.size(); ++j)
+        if (sides[s]->in_T[j] >= 0) held[s][static_cast<std::size_t>(sides[s]->in_T[j])].push_back(static_cast<int>(j));
+      against[s].assign(T.faces.size(), 0);
+      for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
+        against[s][f] = faces_against(T, sides[s]->E, sides[s]->input, sides[s]->lifted, T.faces[f]);
+      });
+    }
+    EdgeFaces edges(T.faces);
+    std::vector<char> touched(T.faces.size(), 0);
+    int flipped = 0;
+    for (std::size_t f = 0; f < T.faces.size(); ++f) {
+      if (!(against[0][f] || against[1][f]) || touched[f]) continue;
+      if ((f & 255) == 0) check_cancel(keep_going);
+      const Face face = T.faces[f];
+      for (int k = 0; k < 3; ++k) {
+        const int u = face[k], v = face[(k + 1) % 3];
+        EdgeQuad q{};
+        if (!edge_quad(T, edges, u, v, q) || touched[q.faces[0]] || touched[q.faces[1]]) continue;
+        const std::vector<Face> old_faces = {T.faces[q.faces[0]], T.faces[q.faces[1]]};
+        const std::vector<Face> new_faces = {{u, q.z, q.w}, {q.z, v, q.w}};
+        int before = 0, after = 0;
+        for (int s = 0; s < 2; ++s) {
+          before += against[s][q.faces[0]] + against[s][q.faces[1]];
+          for (const Face& g : new_faces) after += faces_against(T, sides[s]->E, sides[s]->input, sides[s]->lifted, g);
+        }
+        if (after >= before) continue;
+        if (smallest_angle({&T.a, &T.b}, new_faces) < std::min(kSmallestAngle, smallest_angle({&T.a, &T.b}, old_faces)))
+          continue;
+        if (smallest_angle({&source.lifted.x, &target.lifted.x}, new_faces) <
+            std::min(kSmallestSurfaceAngle, smallest_angle({&source.lifted.x, &target.lifted.x}, old_faces)))
+          continue;
+        double error[2];
+        std::vector<int> inside[2], landed[2];
+        bool within = true;
+        for (int s = 0; s < 2 && within; ++s) {
+          inside[s] = held[s][static_cast<std::size_t>(q.faces[0])];
+          inside[s].insert(inside[s].end(), held[s][static_cast<std::size_t>(q.faces[1])].begin(),
+                           held[s][static_cast<std::size_t>(q.faces[1])].end());
+          error[s] = patch_error(T.sphere, sides[s]->E, sides[s]->input, sides[s]->lifted, new_faces, inside[s],
+                                 {{q.w, q.z}}, landed[s]);
+          within = error[s] <= sides[s]->tolerance;
+        }
+        if (!within || !flip_edge(T, edges, u, v)) continue;
+        // flip_edge keeps the faces' numbers: new_faces[0] is q.faces[0] now, new_faces[1] q.faces[1].
+        for (int s = 0; s < 2; ++s) {
+          for (std::size_t i = 0; i < inside[s].size(); ++i)
+            sides[s]->in_T[static_cast<std::size_t>(inside[s][i])] = q.faces[landed[s][i]];
+          largest_error[s] = std::max(largest_error[s], error[s]);
+        }
+        touched[q.faces[0]] = touched[q.faces[1]] = 1;
+        ++flipped;
+        break;
+      }
+    }
+    flips += flipped;
+    if (flipped == 0) break;
+  }
+  return flips;
+}
+
 int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target) {
   // Flat by the library's rule for a zero-area face (validate_mesh), with a margin: twice the area
   // below 1e-9 of the longest edge squared.

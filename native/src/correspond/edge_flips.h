@@ -30,4 +30,15 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
 // embeddings allow and the two new faces have area on both surfaces. Returns the number of flips.
 int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target);
 
+// At the end, faces that face against an input: a thin face can lie within the tolerance of the surface
+// and still be folded over on it, its normal decided by its tiny height. Each has its edges flipped
+// where that leaves fewer faces against (on both inputs together), keeps both embeddings positive
+// (exact test), both shapes within their tolerances (patch_error, over the input vertices the two faces
+// held and the new edge's crossings), and makes no sliver in a domain (under 5 degrees, or the old
+// faces' smallest) nor on a surface (1 degree). A few sweeps, each over the faces the one before left
+// against. Both in_T follow the flipped faces; `largest_error` (source, target) rises to the new
+// faces' errors where those are larger. Returns the number of flips.
+int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
+                       double largest_error[2], const KeepGoing& keep_going = {});
+
 }  // namespace meshmorph::correspond

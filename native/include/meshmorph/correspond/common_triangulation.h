@@ -65,6 +65,9 @@ struct CommonTriangulationOptions {
   // Split each face over the tolerance where it is furthest from the input (false: at its longest edge's
   // midpoint in the domain, to compare).
   bool insert_worst_points = true;
+  // Once within the tolerance, flip edges of faces that face against an input where fewer then do
+  // (false: to compare).
+  bool flip_faces_against = true;
   // Called inside the long loops; returning false cancels (CancelledError).
   std::function<bool()> keep_going;
 };
