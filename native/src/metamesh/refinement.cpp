@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "detail/boundary.h"
 #include "meshmorph/error.h"
 #include "meshmorph/metamesh/locate_points.h"
 
@@ -17,18 +18,12 @@ MetameshRefinement::MetameshRefinement(const VerticesRef& St, const VerticesRef&
     target_.push_back(Vt.row(i).transpose());
   }
   for (Eigen::Index f = 0; f < Ft.rows(); ++f) faces_.push_back({{Ft(f, 0), Ft(f, 1), Ft(f, 2)}, 0, {}, true});
-  // The rim: edges that one face uses.
-  std::unordered_map<long long, int> uses;
-  for (Eigen::Index f = 0; f < Ft.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[edge_key(Ft(f, k), Ft(f, (k + 1) % 3))];
+  // The rim.
   on_boundary_.assign(param_.size(), 0);
-  for (Eigen::Index f = 0; f < Ft.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int a = Ft(f, k), b = Ft(f, (k + 1) % 3);
-      if (uses[edge_key(a, b)] != 1) continue;
-      boundary_edges_.insert(edge_key(a, b));
-      on_boundary_[a] = on_boundary_[b] = 1;
-    }
+  for (const auto& [a, b] : boundary_edges(Ft, St.rows())) {
+    boundary_edges_.insert(edge_key(a, b));
+    on_boundary_[a] = on_boundary_[b] = 1;
+  }
 }
 
 Vec3 MetameshRefinement::barycentric_of(std::size_t f, int p) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "detail/boundary.h"
 #include "meshmorph/error.h"
 
 namespace meshmorph {
@@ -11,24 +12,11 @@ std::string pair_label(const std::vector<FeaturePair>& pairs, std::size_t k) {
   return k < pairs.size() && !pairs[k].name.empty() ? "'" + pairs[k].name + "'" : "pair " + std::to_string(k + 1);
 }
 
-std::vector<char> boundary_vertices(const FacesRef& F, Eigen::Index vertices) {
-  std::vector<std::pair<int, int>> directed;
-  directed.reserve(static_cast<std::size_t>(3 * F.rows()));
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) directed.emplace_back(F(f, k), F(f, (k + 1) % 3));
-  std::sort(directed.begin(), directed.end());
-  std::vector<char> out(static_cast<std::size_t>(vertices), 0);
-  for (const auto& [u, v] : directed)
-    if (!std::binary_search(directed.begin(), directed.end(), std::pair<int, int>(v, u)))
-      out[static_cast<std::size_t>(u)] = out[static_cast<std::size_t>(v)] = 1;
-  return out;
-}
-
 void check_pairs(const std::vector<FeaturePair>& pairs, const FacesRef& Fs, Eigen::Index ns, const FacesRef& Ft,
                  Eigen::Index nt, bool disk) {
   MESHMORPH_REQUIRE(!pairs.empty(), InvalidPairsError, "no feature pairs given: pick at least one pair of vertices");
-  const std::vector<char> source_rim = disk ? boundary_vertices(Fs, ns) : std::vector<char>();
-  const std::vector<char> target_rim = disk ? boundary_vertices(Ft, nt) : std::vector<char>();
+  const std::vector<char> source_rim = disk ? detail::boundary_vertices(Fs, ns) : std::vector<char>();
+  const std::vector<char> target_rim = disk ? detail::boundary_vertices(Ft, nt) : std::vector<char>();
   std::map<int, std::size_t> seen_source, seen_target;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const FeaturePair& p = pairs[k];

@@ -6,41 +6,15 @@
 
 #include <cmath>
 #include <algorithm>
-#include <cstdint>
 
+#include "detail/boundary.h"
 #include "detail/triangle_angles.h"
 #include "meshmorph/error.h"
 #include "meshmorph/validate/validate_mesh.h"
 
 namespace meshmorph {
-namespace {
 
 using detail::angle_at;
-
-// The boundary loop, following each boundary edge in the direction its face walks it. A directed
-// edge is on the boundary when its reverse belongs to no face; sorted arrays find that in O(F log F).
-std::vector<int> boundary_loop(const FacesRef& F, std::size_t n) {
-  std::vector<std::uint64_t> directed;
-  directed.reserve(3 * static_cast<std::size_t>(F.rows()));
-  auto key = [n](int a, int b) { return static_cast<std::uint64_t>(a) * n + static_cast<std::uint64_t>(b); };
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) directed.push_back(key(F(f, k), F(f, (k + 1) % 3)));
-  std::sort(directed.begin(), directed.end());
-  std::vector<int> next(n, -1);
-  int start = -1;
-  for (const std::uint64_t e : directed) {
-    const int a = static_cast<int>(e / n), b = static_cast<int>(e % n);
-    if (!std::binary_search(directed.begin(), directed.end(), key(b, a))) {
-      next[a] = b;
-      if (start < 0) start = a;
-    }
-  }
-  std::vector<int> loop;
-  for (int v = start; v >= 0 && (loop.empty() || v != start); v = next[v]) loop.push_back(v);
-  return loop;
-}
-
-}  // namespace
 
 DiskMap map_to_disk(const VerticesRef& V, const FacesRef& F, DiskWeights weights) {
   const MeshReport report = validate_mesh(V, F);
@@ -53,7 +27,7 @@ DiskMap map_to_disk(const VerticesRef& V, const FacesRef& F, DiskWeights weights
 
   DiskMap map;
   map.uv = MatrixX2d::Zero(static_cast<Eigen::Index>(n), 2);
-  map.boundary = boundary_loop(F, n);
+  map.boundary = detail::boundary_loop(F, V.rows());
   std::vector<char> on_boundary(n, 0);
   for (const int v : map.boundary) on_boundary[v] = 1;
 

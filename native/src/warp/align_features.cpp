@@ -10,6 +10,7 @@
 #include <set>
 
 #include "detail/best_rotation.h"
+#include "detail/boundary.h"
 #include "detail/cancel_check.h"
 #include "meshmorph/error.h"
 #include "meshmorph/parameterize/sphere_validity.h"
@@ -177,27 +178,12 @@ MatrixX3d warp_to_goals(const VerticesRef& P0, const FacesRef& F, WarpDomain dom
   return P;
 }
 
-namespace {
-
-// Which vertices lie on the mesh's boundary (edges that one face uses).
-std::vector<char> boundary_vertices(const FacesRef& F, Eigen::Index vertices) {
-  std::map<std::pair<int, int>, int> uses;
-  for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 0; k < 3; ++k) ++uses[std::minmax(F(f, k), F(f, (k + 1) % 3))];
-  std::vector<char> out(static_cast<std::size_t>(vertices), 0);
-  for (const auto& [edge, n] : uses)
-    if (n == 1) out[static_cast<std::size_t>(edge.first)] = out[static_cast<std::size_t>(edge.second)] = 1;
-  return out;
-}
-
-}  // namespace
-
 AlignResult align_features(const VerticesRef& Ps, const FacesRef& Fs, const VerticesRef& Pt, const FacesRef& Ft,
                            WarpDomain domain, const std::vector<FeaturePair>& pairs, const AlignOptions& options) {
   MESHMORPH_REQUIRE(!pairs.empty(), InvalidPairsError, "no feature pairs given");
   // On the disk the rim stays on the circle: a rim feature can only meet a rim feature.
-  const std::vector<char> source_rim = domain == WarpDomain::kDisk ? boundary_vertices(Fs, Ps.rows()) : std::vector<char>();
-  const std::vector<char> target_rim = domain == WarpDomain::kDisk ? boundary_vertices(Ft, Pt.rows()) : std::vector<char>();
+  const std::vector<char> source_rim = domain == WarpDomain::kDisk ? detail::boundary_vertices(Fs, Ps.rows()) : std::vector<char>();
+  const std::vector<char> target_rim = domain == WarpDomain::kDisk ? detail::boundary_vertices(Ft, Pt.rows()) : std::vector<char>();
   std::vector<std::string> names;
   std::map<int, std::size_t> seen_source, seen_target;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
