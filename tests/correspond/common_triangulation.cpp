@@ -107,11 +107,7 @@ TEST(CommonTriangulation, CubeToSphereMorphsWithOneToEightCornerPairs) {
 TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely) {
   const std::string data = MESHMORPH_DATA_DIR;
   const TriangleMesh cow = read_mesh(data + "/cow.off").mesh, tri = read_mesh(data + "/triceratops.off").mesh;
-  // The demo's pairs (examples/cow_triceratops.json).
-  const std::vector<FeaturePair> pairs = {{1156, 409, "snout"},           {2334, 2148, "tail"},
-                                          {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
-                                          {2255, 1342, "hind right foot"},  {901, 1263, "hind left foot"},
-                                          {1294, 1181, "horn"}};
+  const std::vector<FeaturePair> pairs = test::cow_triceratops_pairs();  // the demo's
   const MorphResult r = common_morph(cow, tri, pairs);
   expect_certified(r);
   const Fidelity at0 = measure_fidelity(r.source, r.F, cow.V, cow.F), at1 = measure_fidelity(r.target, r.F, tri.V, tri.F);
@@ -133,10 +129,7 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
 TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
   const std::string data = MESHMORPH_DATA_DIR;
   const TriangleMesh cow = read_mesh(data + "/cow.off").mesh, tri = read_mesh(data + "/triceratops.off").mesh;
-  const std::vector<FeaturePair> pairs = {{1156, 409, "snout"},           {2334, 2148, "tail"},
-                                          {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
-                                          {2255, 1342, "hind right foot"},  {901, 1263, "hind left foot"},
-                                          {1294, 1181, "horn"}};
+  const std::vector<FeaturePair> pairs = test::cow_triceratops_pairs();
   MorphOptions options;
   options.method = MorphMethod::kCommon;
   options.common.flip_faces_against = false;

@@ -27,12 +27,7 @@
 namespace meshmorph {
 namespace {
 
-// The pairs of examples/cow_triceratops.json.
-std::vector<FeaturePair> cow_triceratops_pairs() {
-  return {{1156, 409, "snout"},           {2334, 2148, "tail"},          {2125, 1366, "front right foot"},
-          {771, 1239, "front left foot"}, {2255, 1342, "hind right foot"}, {901, 1263, "hind left foot"},
-          {1294, 1181, "horn"}};
-}
+using test::cow_triceratops_pairs;
 
 // The two pairs' targets exchanged.
 std::vector<FeaturePair> swap_targets(std::vector<FeaturePair> pairs, std::size_t a, std::size_t b) {

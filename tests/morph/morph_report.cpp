@@ -12,10 +12,7 @@
 namespace meshmorph {
 namespace {
 
-const std::vector<FeaturePair> kCowTriceratops = {{1156, 409, "snout"},           {2334, 2148, "tail"},
-                                                  {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
-                                                  {2255, 1342, "hind right foot"},  {901, 1263, "hind left foot"},
-                                                  {1294, 1181, "horn"}};
+const std::vector<FeaturePair> kCowTriceratops = test::cow_triceratops_pairs();
 
 MorphResult cow_triceratops(MorphMethod method) {
   static const TriangleMesh cow = test::load_real_mesh("cow"), tri = test::load_real_mesh("triceratops");

@@ -19,11 +19,7 @@ namespace {
 
 double diagonal(const MatrixX3d& V) { return (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm(); }
 
-// examples/cow_triceratops.json
-const std::vector<FeaturePair> kCowTriceratops = {{1156, 409, "snout"},           {2334, 2148, "tail"},
-                                                  {2125, 1366, "front right foot"}, {771, 1239, "front left foot"},
-                                                  {2255, 1342, "hind right foot"}, {901, 1263, "hind left foot"},
-                                                  {1294, 1181, "horn"}};
+const std::vector<FeaturePair> kCowTriceratops = test::cow_triceratops_pairs();
 
 void expect_pairs_meet(const MorphResult& m, const TriangleMesh& source, const TriangleMesh& target,
                        const std::vector<FeaturePair>& pairs) {

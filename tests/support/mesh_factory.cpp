@@ -273,4 +273,10 @@ std::string real_mesh_path(const std::string& name) {
 
 TriangleMesh load_real_mesh(const std::string& name) { return read_mesh(real_mesh_path(name)).mesh; }
 
+std::vector<FeaturePair> cow_triceratops_pairs() {
+  return {{1156, 409, "snout"},           {2334, 2148, "tail"},          {2125, 1366, "front right foot"},
+          {771, 1239, "front left foot"}, {2255, 1342, "hind right foot"}, {901, 1263, "hind left foot"},
+          {1294, 1181, "horn"}};
+}
+
 }  // namespace meshmorph::test

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "meshmorph/types.h"
+#include "meshmorph/warp/align_features.h"
 
 namespace meshmorph::test {
 
@@ -93,5 +94,8 @@ std::string data_dir();
 std::string real_mesh_path(const std::string& name);
 // read_mesh of real_mesh_path(name).
 TriangleMesh load_real_mesh(const std::string& name);
+
+// The demo's feature pairs, those of examples/cow_triceratops.json (cow.off -> triceratops.off).
+std::vector<FeaturePair> cow_triceratops_pairs();
 
 }  // namespace meshmorph::test
