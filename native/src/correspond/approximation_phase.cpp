@@ -472,24 +472,14 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   }
   if (converged && options.flip_faces_against) {
     double largest[2] = {report.source_max_error, report.max_error_percent};
-    const int flips = flip_faces_against(T, {T.a, source, on_source, source_in_T, source_tolerance},
-                                         {T.b, target, on_target, target_in_T, target_tolerance}, largest, keep_going);
-    if (flips > 0) {
-      report.edge_flips += flips;
-      report.source_max_error = largest[0];
-      report.max_error_percent = largest[1];
-      std::size_t counts[2] = {0, 0};
-      std::vector<char> against(T.faces.size());
-      for (int s = 0; s < 2; ++s) {
-        for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
-          against[f] = s == 0 ? faces_against(T, T.a, source, on_source, T.faces[f])
-                              : faces_against(T, T.b, target, on_target, T.faces[f]);
-        });
-        counts[s] = static_cast<std::size_t>(std::count(against.begin(), against.end(), 1));
-      }
-      report.source_faces_facing_against = counts[0];
-      report.faces_facing_against = counts[1];
-    }
+    std::size_t against[2] = {0, 0};
+    report.edge_flips += flip_faces_against(T, {T.a, source, on_source, source_in_T, source_tolerance},
+                                            {T.b, target, on_target, target_in_T, target_tolerance}, largest,
+                                            against, keep_going);
+    report.source_max_error = largest[0];
+    report.max_error_percent = largest[1];
+    report.source_faces_facing_against = against[0];
+    report.faces_facing_against = against[1];
   }
   if (vertex_map) *vertex_map = std::move(renumbered);
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();

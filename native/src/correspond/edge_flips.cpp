@@ -109,12 +109,13 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
 }
 
 int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
-                       double largest_error[2], const KeepGoing& keep_going) {
+                       double largest_error[2], std::size_t facing_against[2], const KeepGoing& keep_going) {
   constexpr int kSweeps = 3;
   constexpr double kSmallestAngle = 5 * M_PI / 180, kSmallestSurfaceAngle = 1 * M_PI / 180;
   const ApproximatedSide* sides[2] = {&source, &target};
   int flips = 0;
-  for (int sweep = 0; sweep < kSweeps; ++sweep) {
+  // kSweeps sweeps of flips, each measuring first; the pass after the last only measures.
+  for (int sweep = 0;; ++sweep) {
     check_cancel(keep_going);
     // Per face, the input vertices it holds and whether it faces against each input.
     std::vector<std::vector<int>> held[2];
@@ -127,7 +128,9 @@ int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const Appr
       for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
         against[s][f] = faces_against(T, sides[s]->E, sides[s]->input, sides[s]->lifted, T.faces[f]);
       });
+      facing_against[s] = static_cast<std::size_t>(std::count(against[s].begin(), against[s].end(), 1));
     }
+    if (sweep == kSweeps) break;
     EdgeFaces edges(T.faces);
     std::vector<char> touched(T.faces.size(), 0);
     int flipped = 0;

@@ -37,8 +37,9 @@ int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting
 // held and the new edge's crossings), and makes no sliver in a domain (under 5 degrees, or the old
 // faces' smallest) nor on a surface (1 degree). A few sweeps, each over the faces the one before left
 // against. Both in_T follow the flipped faces; `largest_error` (source, target) rises to the new
-// faces' errors where those are larger. Returns the number of flips.
+// faces' errors where those are larger, and `facing_against` gets the faces facing against each input
+// after the flips. Returns the number of flips.
 int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
-                       double largest_error[2], const KeepGoing& keep_going = {});
+                       double largest_error[2], std::size_t facing_against[2], const KeepGoing& keep_going = {});
 
 }  // namespace meshmorph::correspond
