@@ -7,6 +7,7 @@ endif()
 # The C++ library: no Python, no Blender.
 add_library(meshmorph_core STATIC
   src/detail/boundary.cpp
+  src/detail/box_grid.cpp
   src/detail/openmesh_mesh.cpp
   src/io/read_mesh.cpp
   src/io/write_mesh.cpp

@@ -4,9 +4,9 @@
 // one rule on both meshes. Each morph must succeed, certified fold-free in both domains with exact
 // landmarks, under 10,000 vertices; two identical meshes with exact pairs must give the identity (both
 // ends within 1e-6 of the diagonal of the input, measured densely). Every case prints its outcome,
-// vertices and seconds. Cases that fail today are listed in kKnownFailing with what they fail with: they
-// still run and print, and DISABLED_KnownFailingCasesSucceed holds them to the same checks
-// (--gtest_also_run_disabled_tests).
+// vertices and seconds. Every case is held to the checks (the 44 that failed once pass since 2026-12-16:
+// 36 identities, now exact as T starts as the source's map where the rotation aligns the landmarks, and
+// 8 cones, now carried by the landmark cage).
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,6 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -198,15 +197,6 @@ std::string case_name(const std::string& s, const std::string& t, std::size_t n)
   return s + " -> " + t + ", " + std::to_string(n) + (n == 1 ? " pair" : " pairs");
 }
 
-// What fails today: nothing (main on 2026-12-16). A case listed here runs and prints but is not held to
-// the checks until the method is fixed (see the file's comment). Before this date's fixes: 36 identity
-// cases within the tolerance only (T now starts as the source's map where the rotation aligns the
-// landmarks), and 8 cone cases where the landmark phase gave up (now carried by the landmark cage).
-const std::map<std::string, std::string>& known_failing() {
-  static const std::map<std::string, std::string> cases = {};
-  return cases;
-}
-
 // Runs one case; returns what is wrong ("" when it passes every check) and prints one line.
 std::string run_case(const Primitive& sp, const Primitive& tp, std::size_t n) {
   const TriangleMesh s = sp.make(), t = tp.make();
@@ -247,14 +237,7 @@ TEST_P(PrimitiveBed, MorphsWithOneToEightPairsFoldFreeUnderTenThousandVertices) 
   const Primitive& s = primitives()[GetParam().first];
   const Primitive& t = primitives()[GetParam().second];
   for (const std::size_t n : kPairCounts) {
-    const std::string name = case_name(s.name, t.name, n);
-    const std::string problem = run_case(s, t, n);
-    if (known_failing().count(name)) {
-      std::cout << "  known failing (" << known_failing().at(name) << "), not checked: " << name
-                << (problem.empty() ? ": now passes" : "") << "\n";
-      continue;
-    }
-    EXPECT_EQ(problem, "") << name;
+    EXPECT_EQ(run_case(s, t, n), "") << case_name(s.name, t.name, n);
   }
 }
 
@@ -269,15 +252,6 @@ INSTANTIATE_TEST_SUITE_P(EveryOrderedPair, PrimitiveBed, ::testing::ValuesIn(eve
                          [](const auto& info) {
                            return primitives()[info.param.first].name + "_to_" + primitives()[info.param.second].name;
                          });
-
-TEST(PrimitiveBedKnownFailing, DISABLED_KnownFailingCasesSucceed) {
-  for (const Primitive& s : primitives())
-    for (const Primitive& t : primitives())
-      for (const std::size_t n : kPairCounts)
-        if (known_failing().count(case_name(s.name, t.name, n))) {
-          EXPECT_EQ(run_case(s, t, n), "") << case_name(s.name, t.name, n);
-        }
-}
 
 TEST(PrimitiveBedMeshes, AreClosedAndOfBlendersSizes) {
   const std::size_t expected[] = {8, 482, 42, 64, 66, 33};

@@ -1,6 +1,7 @@
 // Tests of meshmorph/metamesh/surface_distance.h: the grid search agrees with a brute-force scan and
 // with the distance to each face, the closest point lies on the face it names, `within` agrees with the
-// distance, and the Hausdorff distance is zero for a surface against itself.
+// distance, `closest_within` (with and without a facing filter) agrees with a scan of every face, and the
+// Hausdorff distance is zero for a surface against itself.
 
 #include "meshmorph/metamesh/surface_distance.h"
 
@@ -115,6 +116,67 @@ TEST(SurfaceDistance, WithinAgreesWithTheDistance) {
   }
   EXPECT_GT(yes, 50);  // both answers were asked for
   EXPECT_GT(no, 50);
+}
+
+// The closest face within a radius whose normal turns against `direction` (or along it, or either),
+// scanning every face: -1 where none is.
+int face_by_face_closest_within(const Eigen::Vector3d& p, double radius, const TriangleMesh& mesh,
+                                const Eigen::Vector3d& direction, int facing /* -1 against, 1 along, 0 any */) {
+  int best_face = -1;
+  double best = radius;
+  MatrixX3d corners(3, 3);
+  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
+    for (int k = 0; k < 3; ++k) corners.row(k) = mesh.V.row(mesh.F(f, k));
+    const Eigen::Vector3d n = (corners.row(1) - corners.row(0)).cross(corners.row(2) - corners.row(0)).transpose();
+    if (facing != 0 && (n.dot(direction) < 0) != (facing < 0)) continue;
+    const double d = distance_to_surface(p.transpose(), corners, one).max;
+    if (d < best) {
+      best = d;
+      best_face = static_cast<int>(f);
+    }
+  }
+  return best_face;
+}
+
+TEST(SurfaceDistance, ClosestWithinARadiusAgreesWithEveryFaceAndHonoursTheFacing) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SurfaceDistanceField field(cow.V, cow.F);
+  const double diagonal = (cow.V.colwise().maxCoeff() - cow.V.colwise().minCoeff()).norm();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  int found = 0, none = 0;
+  for (int i = 0; i < 150; ++i) {
+    const Eigen::Vector3d p = cow.V.row(i * 17).transpose() + 0.02 * diagonal * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    const double radius = 0.01 * diagonal * (u(rng) + 0.5);
+    const Eigen::Vector3d direction(u(rng), u(rng), u(rng));
+    const SurfaceDistanceField::Facing against{direction, true}, along{direction, false};
+    const int expected_any = face_by_face_closest_within(p, radius, cow, direction, 0);
+    const ClosestPoint any = field.closest_within(p, radius);
+    if (expected_any < 0) {
+      EXPECT_EQ(any.face, -1) << "point " << i;
+      ++none;
+    } else {
+      ASSERT_GE(any.face, 0) << "point " << i;
+      EXPECT_NEAR(any.distance, field(p), 1e-12 * diagonal);  // the closest of all, when within the radius
+      ++found;
+    }
+    for (const auto* facing : {&against, &along}) {
+      const int expected = face_by_face_closest_within(p, radius, cow, direction, facing->against ? -1 : 1);
+      const ClosestPoint c = field.closest_within(p, radius, facing);
+      EXPECT_EQ(c.face >= 0, expected >= 0) << "point " << i;
+      if (c.face < 0 || expected < 0) continue;
+      // The face found turns the way asked, and is as close as the closest that does.
+      const Eigen::Vector3d n = field.normal(c.face);
+      EXPECT_EQ(n.dot(direction) < 0, facing->against) << "point " << i;
+      MatrixX3d corners(3, 3);
+      for (int k = 0; k < 3; ++k) corners.row(k) = cow.V.row(cow.F(expected, k));
+      const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
+      EXPECT_NEAR(c.distance, distance_to_surface(p.transpose(), corners, one).max, 1e-12 * diagonal) << "point " << i;
+    }
+  }
+  EXPECT_GT(found, 30);  // both outcomes were asked for
+  EXPECT_GT(none, 10);
 }
 
 TEST(SurfaceDistance, HausdorffOfASurfaceWithItselfIsZero) {

@@ -241,7 +241,15 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
   Vec3 centre = (E[face[0]] + E[face[1]] + E[face[2]]) / 3.0;
   if (T.sphere) centre.normalize();
   const SurfacePoint p = input.locate(centre, lifted.on[face[0]].face);
-  return n.dot(input.normal(p.face)) < 0;
+  if (n.dot(input.normal(p.face)) < 0) return true;
+  // And against the input face closest to its centroid, where that is another (how the fidelity measure
+  // judges it): a face over a thin part's tip can lie nearer the far side than the side it maps to. That
+  // face lies no farther than the surface point under the centre, so only the cells that close are
+  // searched, and only faces turned against it are measured unless one is that close.
+  const Vec3 centroid = (y[face[0]] + y[face[1]] + y[face[2]]) / 3.0;
+  const SurfaceDistanceField::Facing against{n, true}, along{n, false};
+  const ClosestPoint turned = input.surface().closest_within(centroid, (centroid - input.lift(p)).norm(), &against);
+  return turned.face >= 0 && input.surface().closest_within(centroid, turned.distance, &along).face < 0;
 }
 
 void for_blocks_until_cancelled(std::size_t n, const KeepGoing& keep_going, const Block& block) {

@@ -69,7 +69,8 @@ double patch_error(bool sphere, const std::vector<Vec3>& E, const InputMap& inpu
 // The area of faces of T lifted onto one input.
 double lifted_area(const std::vector<Face>& faces, const Lifting& l);
 
-// Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre.
+// Whether the lifted face (corners of T, embedded by E) faces against the input face under its centre,
+// or against the input face closest to its centroid in 3D.
 bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
                    const Face& face);
 

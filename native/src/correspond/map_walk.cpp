@@ -25,7 +25,8 @@ double chord_fraction(bool sphere, const Vec3& p, const Vec3& q, const Vec3& c) 
 }  // namespace
 
 InputMap::InputMap(const VerticesRef& V, const VerticesRef& S, const FacesRef& F, bool sphere)
-    : V_(V), S_(S), F_(F), sphere_(sphere), locator_(S, F, sphere ? WarpDomain::kSphere : WarpDomain::kDisk) {
+    : V_(V), S_(S), F_(F), sphere_(sphere), locator_(S, F, sphere ? WarpDomain::kSphere : WarpDomain::kDisk),
+      surface_(V, F) {
   std::vector<std::pair<long long, int>> edges;
   edges.reserve(static_cast<std::size_t>(3 * F_.rows()));
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
@@ -73,11 +74,6 @@ Vec3 InputMap::from_map(const Vec3& p) const { return sphere_ ? p : Vec3(p / pol
 Vec3 InputMap::lift(const SurfacePoint& p) const {
   return p.bary[0] * V_.row(F_(p.face, 0)).transpose() + p.bary[1] * V_.row(F_(p.face, 1)).transpose() +
          p.bary[2] * V_.row(F_(p.face, 2)).transpose();
-}
-
-Vec3 InputMap::normal(int f) const {
-  const Vec3 a = V_.row(F_(f, 0)), b = V_.row(F_(f, 1)), c = V_.row(F_(f, 2));
-  return (b - a).cross(c - a).normalized();
 }
 
 bool InputMap::crossings(const Vec3& p_domain, int from, const Vec3& q_domain, std::vector<Crossing>& out) const {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "meshmorph/metamesh/locate_points.h"
+#include "meshmorph/metamesh/surface_distance.h"
 #include "meshmorph/types.h"
 
 namespace meshmorph::correspond {
@@ -29,7 +30,9 @@ class InputMap {
   Vec3 to_map(const Vec3& q) const;
   Vec3 from_map(const Vec3& p) const;
   Vec3 lift(const SurfacePoint& p) const;
-  Vec3 normal(int face) const;  // unit normal of the input face on its surface
+  const Vec3& normal(int face) const { return surface_.normal(face); }  // unit, on its surface
+  // The input's surface in 3D, for the face closest to a point (as the fidelity measure finds it).
+  const SurfaceDistanceField& surface() const { return surface_; }
 
   // Every crossing of the segment from p (in face `from`) to q with the map's edges: the surface point
   // there and the fraction mu in [0, 1] of the way along the chord from p to q (whose central
@@ -51,6 +54,7 @@ class InputMap {
   MatrixX3i F_;
   bool sphere_;
   PointLocator locator_;
+  SurfaceDistanceField surface_;
   std::vector<int> across_;  // 3 * f + k: the face across edge (corner k, corner k + 1) of face f, or -1
   std::vector<std::pair<double, int>> rim_;  // disk: (angle, vertex) of the rim vertices, by angle
   double polygon_radius(const Vec3& direction) const;

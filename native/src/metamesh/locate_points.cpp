@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 
+#include "detail/box_grid.h"
 #include "detail/cancel_check.h"
 #include "detail/edge_key.h"
 #include "detail/parallel_for.h"
@@ -19,59 +20,36 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// A uniform grid of cells over [-1, 1]^3 (the sphere and the disk both fit), each listing the faces
-// whose bounds, widened by the sagitta of the sphere's cap over them, touch it.
+// The faces in a uniform grid over [-1, 1]^3 (the sphere and the disk both fit; detail/box_grid.h),
+// each listed where its bounds, widened by the sagitta of the sphere's cap over it, touch.
 class FaceGrid {
  public:
-  FaceGrid(const VerticesRef& S, const FacesRef& F, WarpDomain domain) {
-    double mean_edge = 0;
-    for (Eigen::Index f = 0; f < F.rows(); ++f) mean_edge += (S.row(F(f, 1)) - S.row(F(f, 0))).norm();
-    mean_edge /= std::max<Eigen::Index>(F.rows(), 1);
-    cells_ = std::clamp(static_cast<int>(2.0 / std::max(2.0 * mean_edge, 1e-6)), 1, 256);
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      Vec3 lo = S.row(F(f, 0)), hi = lo;
-      double longest = 0;
-      for (int k = 0; k < 3; ++k) {
-        lo = lo.cwiseMin(Vec3(S.row(F(f, k))));
-        hi = hi.cwiseMax(Vec3(S.row(F(f, k))));
-        longest = std::max(longest, (S.row(F(f, k)) - S.row(F(f, (k + 1) % 3))).norm());
-      }
-      const double pad = (domain == WarpDomain::kSphere ? 0.5 * longest * longest : 0.0) + 1e-9;
-      const auto a = cell_of(lo.array() - pad), b = cell_of(hi.array() + pad);
-      for (int x = a[0]; x <= b[0]; ++x)
-        for (int y = a[1]; y <= b[1]; ++y)
-          for (int z = a[2]; z <= b[2]; ++z) listed_.emplace_back(key(x, y, z), static_cast<int>(f));
-    }
-    // One sorted list of (cell, face), not a map of lists: building a list per cell was most of the cost
-    // of a locator rebuilt every round of a refinement.
-    std::sort(listed_.begin(), listed_.end());
-  }
+  FaceGrid(const VerticesRef& S, const FacesRef& F, WarpDomain domain)
+      : grid_({Vec3::Constant(-1.0), Vec3::Constant(1.0)}, std::max(2.0 * detail::mean_first_edge(S, F), 2.0 / 256),
+              widened_boxes(S, F, domain), 16 * static_cast<std::size_t>(F.rows()) + (1u << 20)) {}
 
-  // The faces listed in q's cell, or with reach 1 in the 27 cells around it.
+  // The faces listed in q's cell, or with reach 1 in the 27 cells around it, until visit returns false.
   template <typename Visit>
   void visit_near(const Vec3& q, int reach, Visit&& visit) const {
-    const auto c = cell_of(q.array());
-    for (int x = std::max(c[0] - reach, 0); x <= std::min(c[0] + reach, cells_ - 1); ++x)
-      for (int y = std::max(c[1] - reach, 0); y <= std::min(c[1] + reach, cells_ - 1); ++y)
-        for (int z = std::max(c[2] - reach, 0); z <= std::min(c[2] + reach, cells_ - 1); ++z) {
-          const long long cell = key(x, y, z);
-          auto it = std::lower_bound(listed_.begin(), listed_.end(), std::make_pair(cell, -1));
-          for (; it != listed_.end() && it->first == cell; ++it)
-            if (!visit(it->second)) return;
-        }
+    const auto c = grid_.cell_of(q);
+    grid_.visit_cells({c[0] - reach, c[1] - reach, c[2] - reach}, {c[0] + reach, c[1] + reach, c[2] + reach}, visit);
   }
 
  private:
-  std::array<int, 3> cell_of(const Eigen::Array3d& p) const {
-    std::array<int, 3> c{};
-    for (int k = 0; k < 3; ++k)
-      c[k] = std::clamp(static_cast<int>(std::floor((p[k] + 1.0) * 0.5 * cells_)), 0, cells_ - 1);
-    return c;
+  static std::vector<detail::Box> widened_boxes(const VerticesRef& S, const FacesRef& F, WarpDomain domain) {
+    std::vector<detail::Box> boxes = detail::face_boxes(S, F);
+    for (Eigen::Index f = 0; f < F.rows(); ++f) {
+      double longest = 0;
+      for (int k = 0; k < 3; ++k) longest = std::max(longest, (S.row(F(f, k)) - S.row(F(f, (k + 1) % 3))).norm());
+      const double pad = (domain == WarpDomain::kSphere ? 0.5 * longest * longest : 0.0) + 1e-9;
+      detail::Box& box = boxes[static_cast<std::size_t>(f)];
+      box.lo.array() -= pad;
+      box.hi.array() += pad;
+    }
+    return boxes;
   }
-  long long key(int x, int y, int z) const { return (static_cast<long long>(x) * cells_ + y) * cells_ + z; }
 
-  int cells_ = 1;
-  std::vector<std::pair<long long, int>> listed_;  // (cell key, face), sorted
+  detail::BoxGrid grid_;
 };
 
 }  // namespace

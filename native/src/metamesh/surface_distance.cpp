@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
+#include "detail/box_grid.h"
 #include "detail/cancel_check.h"
 #include "detail/closest_point.h"
 #include "detail/parallel_for.h"
@@ -18,120 +19,118 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// Faces binned by their bounding boxes in a uniform grid over the mesh's bounds.
+// The faces in a uniform grid over the mesh's bounds (detail/box_grid.h), cells about two edges wide.
 class TriangleGrid {
  public:
-  TriangleGrid(const VerticesRef& V, const FacesRef& F) : V_(V), F_(F) {
-    lo_ = V.colwise().minCoeff().transpose();
-    const Vec3 hi = V.colwise().maxCoeff().transpose();
-    double mean_edge = 0;
-    for (Eigen::Index f = 0; f < F.rows(); ++f) mean_edge += (V.row(F(f, 1)) - V.row(F(f, 0))).norm();
-    mean_edge /= std::max<Eigen::Index>(F.rows(), 1);
-    cell_ = std::max({2.0 * mean_edge, (hi - lo_).maxCoeff() / 200.0, 1e-12});
-    // A mesh of a few long faces among many small ones (a crumpled metamesh) would list each long face
-    // in millions of cells: the cells are made larger until the lists hold at most kMaxEntries.
-    const std::size_t kMaxEntries = 16 * static_cast<std::size_t>(F.rows()) + (1u << 20);
-    std::vector<std::array<Vec3, 2>> box(static_cast<std::size_t>(F.rows()));
+  TriangleGrid(const VerticesRef& V, const FacesRef& F)
+      : V_(V), F_(F), grid_(bounds(V), cell_size(V, F), detail::face_boxes(V, F), 16 * static_cast<std::size_t>(F.rows()) + (1u << 20)) {
+    normals_.resize(static_cast<std::size_t>(F.rows()));
     for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      Vec3 a = V.row(F(f, 0)), b = a;
-      for (int k = 1; k < 3; ++k) {
-        a = a.cwiseMin(Vec3(V.row(F(f, k))));
-        b = b.cwiseMax(Vec3(V.row(F(f, k))));
-      }
-      box[static_cast<std::size_t>(f)] = {a, b};
-    }
-    for (;;) {
-      for (int k = 0; k < 3; ++k) size_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo_[k]) / cell_)) + 1);
-      std::size_t entries = 0;
-      for (const auto& [a, b] : box) {
-        const auto ca = cell_of(a), cb = cell_of(b);
-        entries += static_cast<std::size_t>(cb[0] - ca[0] + 1) * (cb[1] - ca[1] + 1) * (cb[2] - ca[2] + 1);
-        if (entries > kMaxEntries) break;
-      }
-      if (entries <= kMaxEntries || std::max({size_[0], size_[1], size_[2]}) <= 1) break;
-      cell_ *= 2;
-    }
-    for (Eigen::Index f = 0; f < F.rows(); ++f) {
-      const auto& [a, b] = box[static_cast<std::size_t>(f)];
-      const auto ca = cell_of(a), cb = cell_of(b);
-      for (int x = ca[0]; x <= cb[0]; ++x)
-        for (int y = ca[1]; y <= cb[1]; ++y)
-          for (int z = ca[2]; z <= cb[2]; ++z) cells_[key(x, y, z)].push_back(static_cast<int>(f));
+      const Vec3 a = V.row(F(f, 0)), n = (Vec3(V.row(F(f, 1))) - a).cross(Vec3(V.row(F(f, 2))) - a);
+      const double length = n.norm();
+      normals_[static_cast<std::size_t>(f)] = length > 0 ? Vec3(n / length) : Vec3::Zero();
     }
   }
+
+  const Vec3& normal(int f) const { return normals_[static_cast<std::size_t>(f)]; }
 
   // Rings of cells around p until one holds a face; a closer face then overlaps the box of that
   // distance around p, whose cells the rings have not all covered. Ties go to the lowest face index,
   // so the face found does not depend on the order of a cell's list.
   ClosestPoint closest(const Vec3& p) const {
-    const auto c = cell_of(p);
+    const detail::BoxGrid::Cell c = grid_.cell_of(p);
     double best = std::numeric_limits<double>::infinity();
     ClosestPoint found;
-    auto visit = [&](int x, int y, int z) {
-      const auto it = cells_.find(key(x, y, z));
-      if (it == cells_.end()) return;
-      for (const int f : it->second) {
-        const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
-        const double d = (q - p).squaredNorm();
-        if (d < best || (d == best && f < found.face)) {
-          best = d;
-          found.point = q;
-          found.face = f;
-        }
+    auto visit = [&](int f) {
+      if (beyond_plane(p, f, best)) return true;
+      const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+      const double d = (q - p).squaredNorm();
+      if (d < best || (d == best && f < found.face)) {
+        best = d;
+        found.point = q;
+        found.face = f;
       }
+      return true;
     };
-    auto ring = [&](int x, int y, int z) { return std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])}); };
-    const int largest = std::max({size_[0], size_[1], size_[2]});
-    for (int r = 0; r <= largest; ++r) {
-      for (int x = c[0] - r; x <= c[0] + r; ++x)
-        for (int y = c[1] - r; y <= c[1] + r; ++y)
-          for (int z = c[2] - r; z <= c[2] + r; ++z)
-            if (ring(x, y, z) == r) visit(x, y, z);
-      if (best == std::numeric_limits<double>::infinity()) continue;
+    const int largest = grid_.largest_side();
+    int r = 0;
+    for (; r <= largest && best == std::numeric_limits<double>::infinity(); ++r) visit_ring(c, r, visit);
+    if (best < std::numeric_limits<double>::infinity()) {
+      // Beyond the rings searched (r - 1 and within), the cells the box of the best distance reaches.
       const double radius = std::sqrt(best);
-      const auto a = cell_of(Vec3(p.array() - radius)), b = cell_of(Vec3(p.array() + radius));
-      for (int x = a[0]; x <= b[0]; ++x)
-        for (int y = a[1]; y <= b[1]; ++y)
-          for (int z = a[2]; z <= b[2]; ++z)
-            if (ring(x, y, z) > r) visit(x, y, z);
-      break;
+      const auto a = grid_.cell_of(Vec3(p.array() - radius)), b = grid_.cell_of(Vec3(p.array() + radius));
+      int reach = 0;
+      for (int k = 0; k < 3; ++k) reach = std::max({reach, c[k] - a[k], b[k] - c[k]});
+      for (int ring = r; ring <= reach; ++ring) visit_ring(c, ring, visit, a, b);
     }
     found.distance = std::sqrt(best);
     return found;
   }
 
+  ClosestPoint closest_within(const Vec3& p, double radius, const SurfaceDistanceField::Facing* facing) const {
+    ClosestPoint found;
+    double best = radius * radius;
+    grid_.visit_cells(grid_.cell_of(Vec3(p.array() - radius)), grid_.cell_of(Vec3(p.array() + radius)), [&](int f) {
+      if (facing && (normals_[static_cast<std::size_t>(f)].dot(facing->direction) < 0) != facing->against) return true;
+      if (beyond_plane(p, f, best)) return true;
+      const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+      const double d = (q - p).squaredNorm();
+      if (d < best || (d == best && (found.face < 0 || f < found.face))) {
+        best = d;
+        found.point = q;
+        found.face = f;
+      }
+      return true;
+    });
+    if (found.face >= 0) found.distance = std::sqrt(best);
+    return found;
+  }
+
   bool within(const Vec3& p, double radius) const {
-    const auto a = cell_of(Vec3(p.array() - radius)), b = cell_of(Vec3(p.array() + radius));
     const double squared = radius * radius;
-    for (int x = a[0]; x <= b[0]; ++x)
-      for (int y = a[1]; y <= b[1]; ++y)
-        for (int z = a[2]; z <= b[2]; ++z) {
-          const auto it = cells_.find(key(x, y, z));
-          if (it == cells_.end()) continue;
-          for (const int f : it->second)
-            if ((detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2))) - p)
-                    .squaredNorm() <= squared)
-              return true;
-        }
-    return false;
+    return !grid_.visit_cells(grid_.cell_of(Vec3(p.array() - radius)), grid_.cell_of(Vec3(p.array() + radius)), [&](int f) {
+      return (detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2))) - p).squaredNorm() > squared;
+    });
   }
 
  private:
-  std::array<int, 3> cell_of(const Vec3& p) const {
-    std::array<int, 3> c{};
-    for (int k = 0; k < 3; ++k) c[k] = std::clamp(static_cast<int>((p[k] - lo_[k]) / cell_), 0, size_[k] - 1);
-    return c;
+  static detail::Box bounds(const VerticesRef& V) {
+    return {V.colwise().minCoeff().transpose(), V.colwise().maxCoeff().transpose()};
   }
-  long long key(int x, int y, int z) const {
-    return (static_cast<long long>(x) * (size_[1] + 2) + y) * (size_[2] + 2) + z;
+  static double cell_size(const VerticesRef& V, const FacesRef& F) {
+    const detail::Box b = bounds(V);
+    return std::max({2.0 * detail::mean_first_edge(V, F), (b.hi - b.lo).maxCoeff() / 200.0, 1e-12});
+  }
+
+  // Whether p lies farther from face f's plane than sqrt(squared), so farther from the face too: one dot
+  // product saves most of the closest-point computations (a degenerate face has no plane, and is measured).
+  bool beyond_plane(const Vec3& p, int f, double squared) const {
+    const double d = normals_[static_cast<std::size_t>(f)].dot(p - Vec3(V_.row(F_(f, 0))));
+    return d * d > squared;
+  }
+
+  // The cells at Chebyshev distance r from c (within the cells lo..hi, when given).
+  template <typename Visit>
+  void visit_ring(const detail::BoxGrid::Cell& c, int r, Visit& visit, detail::BoxGrid::Cell lo = {INT_MIN, INT_MIN, INT_MIN},
+                  detail::BoxGrid::Cell hi = {INT_MAX, INT_MAX, INT_MAX}) const {
+    const int x0 = std::max(c[0] - r, lo[0]), x1 = std::min(c[0] + r, hi[0]);
+    const int y0 = std::max(c[1] - r, lo[1]), y1 = std::min(c[1] + r, hi[1]);
+    const int z0 = std::max(c[2] - r, lo[2]), z1 = std::min(c[2] + r, hi[2]);
+    for (int x = x0; x <= x1; ++x)
+      for (int y = y0; y <= y1; ++y) {
+        if (std::abs(x - c[0]) == r || std::abs(y - c[1]) == r) {
+          grid_.visit_run(x, y, z0, z1, visit);  // a side of the ring: the whole run of z
+        } else {
+          if (c[2] - r >= z0) grid_.visit_run(x, y, c[2] - r, c[2] - r, visit);  // its top and bottom
+          if (r > 0 && c[2] + r <= z1) grid_.visit_run(x, y, c[2] + r, c[2] + r, visit);
+        }
+      }
   }
 
   VerticesRef V_;  // views, not references to views: the caller's Ref may be a temporary
   FacesRef F_;
-  Vec3 lo_;
-  double cell_ = 1;
-  std::array<int, 3> size_{};
-  std::unordered_map<long long, std::vector<int>> cells_;
+  detail::BoxGrid grid_;
+  std::vector<Vec3> normals_;  // unit, per face; zero for a degenerate face
 };
 
 MatrixX3d samples_of(const VerticesRef& V, const FacesRef& F) {
@@ -159,6 +158,12 @@ double SurfaceDistanceField::operator()(const Vec3& p) const { return closest(p)
 ClosestPoint SurfaceDistanceField::closest(const Vec3& p) const {
   return F_.rows() > 0 ? grid_->faces.closest(p) : ClosestPoint{};
 }
+
+ClosestPoint SurfaceDistanceField::closest_within(const Vec3& p, double radius, const SurfaceDistanceField::Facing* facing) const {
+  return F_.rows() > 0 && radius >= 0 ? grid_->faces.closest_within(p, radius, facing) : ClosestPoint{};
+}
+
+const Vec3& SurfaceDistanceField::normal(int face) const { return grid_->faces.normal(face); }
 
 bool SurfaceDistanceField::within(const Vec3& p, double radius) const {
   return F_.rows() > 0 && grid_->faces.within(p, radius);

@@ -38,6 +38,16 @@ class SurfaceDistanceField {
   double operator()(const Eigen::Vector3d& p) const;
   // The closest point of any face to p, with its face.
   ClosestPoint closest(const Eigen::Vector3d& p) const;
+  // The same among the faces within `radius` of p (searching only the cells that close), and, where
+  // `facing` is given, only those whose normal turns against its direction (or only the others); face
+  // -1 and distance infinite where none is.
+  struct Facing {
+    Eigen::Vector3d direction;
+    bool against;  // normal . direction < 0
+  };
+  ClosestPoint closest_within(const Eigen::Vector3d& p, double radius, const Facing* facing = nullptr) const;
+  // The unit normal of face `face` (zero where it has no area).
+  const Eigen::Vector3d& normal(int face) const;
   // Whether some face comes within `radius` of p: searches only the cells that close, and stops at
   // the first such face, so it is much cheaper than the distance where the answer is yes.
   bool within(const Eigen::Vector3d& p, double radius) const;
