@@ -164,6 +164,21 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   return true;
 }
 
+double mean_edge_length(const InputMap& input) {
+  const MatrixX3d& V = input.V();
+  const MatrixX3i& F = input.F();
+  double sum = 0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) sum += (V.row(F(f, k)) - V.row(F(f, (k + 1) % 3))).norm();
+  return sum / static_cast<double>(std::max<Eigen::Index>(3 * F.rows(), 1));
+}
+
+double longest_lifted_edge(const Face& face, const Lifting& l) {
+  double longest = 0;
+  for (int k = 0; k < 3; ++k) longest = std::max(longest, (l.x[face[k]] - l.x[face[(k + 1) % 3]]).norm());
+  return longest;
+}
+
 double surface_area(const InputMap& input) {
   double sum = 0;
   for (Eigen::Index f = 0; f < input.F().rows(); ++f) {
@@ -302,6 +317,15 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // squeezes much surface into a sliver of its domain, and the worst point would only creep toward it
   // round by round: bisection resolves them.
   constexpr int kInsertionRounds = 16;
+  // Faces within the tolerance but facing against an input are split for this many rounds, down to
+  // this fraction of the input's mean edge: a face of T much smaller than the input's faces that faces
+  // against it lies over one of the input's own sharp turns, which no split of T straightens.
+  // Rounds with none over the tolerance but some facing against are few: their number halves each round
+  // at first, then a tail of a few faces each would cost a whole round apiece.
+  constexpr int kFacingRounds = 48, kFacingOnlyRounds = 8;
+  constexpr double kSmallestFacing = 0.5;
+  int facing_only_rounds = 0;
+  const double source_edge = mean_edge_length(source), target_edge = mean_edge_length(target);
   std::vector<WorstPoint> ws, wt;
   std::vector<char> against_s, against_t;
   std::vector<int> source_in_T, target_in_T;
@@ -366,14 +390,17 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       // round), and a split there takes it apart. Only splits at worst points, in their rounds: where
       // an input's own faces turn sharply (cow has 8 facing against their neighbours), bisection would
       // not end.
-      const bool against_target = against_t[f] && wt[f].kind != WorstPoint::kNone;
-      if (options.insert_worst_points && report.rounds < kInsertionRounds &&
-          (against_target || (against_s[f] && ws[f].kind != WorstPoint::kNone))) {
-        facing.push_back(static_cast<int>(f));
-        target_side[f] = against_target;
+      if (report.rounds < kFacingRounds && facing_only_rounds < kFacingOnlyRounds && (against_s[f] || against_t[f])) {
+        const bool on_target_side = against_t[f] && (!against_s[f] || wt[f].error / target_tolerance >= ws[f].error / source_tolerance);
+        if (longest_lifted_edge(T.faces[f], on_target_side ? on_target : on_source) >
+            kSmallestFacing * (on_target_side ? target_edge : source_edge)) {
+          facing.push_back(static_cast<int>(f));
+          target_side[f] = on_target_side;
+        }
       }
     }
     report.faces_over = over.size();
+    if (over.empty() && !facing.empty()) ++facing_only_rounds;
     // A T that is both inputs exactly (identical inputs, exact pairs) stays so: a collapse would only
     // bring its shapes from exact to within the tolerance.
     const bool exact = report.source_max_error <= kExact * source_tolerance && report.max_error_percent <= kExact * target_tolerance;
@@ -445,7 +472,6 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       if (++done % 1024 == 0) check();
       if (touched[f]) continue;  // changed by a split before in this round: measured again next round
       const bool on_target_side = target_side[f];
-      const bool tolerance_over = ratio < 0;
       const std::vector<Vec3>& E = on_target_side ? T.b : T.a;
       const Face face = T.faces[f];
       if (options.insert_worst_points && report.rounds <= kInsertionRounds &&
@@ -453,7 +479,6 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         ++report.point_insertions;
         continue;
       }
-      if (!tolerance_over) continue;
       // Otherwise longest-edge bisection in the domain of the side over: it keeps the shapes bounded and
       // the faces shrinking, which lengths on the surface do not where a map squeezes much surface into
       // little domain.
