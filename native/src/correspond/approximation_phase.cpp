@@ -325,6 +325,11 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   constexpr int kFacingRounds = 48, kFacingOnlyRounds = 8;
   constexpr double kSmallestFacing = 0.5;
   int facing_only_rounds = 0;
+  // Their bisections add at most 5 % of both inputs' vertices: they can make more faces facing
+  // against than they mend (on two 150,000-vertex meshes, 17 faces facing against became 34,000 over 30
+  // rounds, and T 530,000 vertices).
+  const int facing_budget = static_cast<int>(0.05 * static_cast<double>(source.V().rows() + target.V().rows()));
+  int facing_bisections = 0;
   const double source_edge = mean_edge_length(source), target_edge = mean_edge_length(target);
   std::vector<WorstPoint> ws, wt;
   std::vector<char> against_s, against_t;
@@ -390,7 +395,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       // round), and a split there takes it apart. Only splits at worst points, in their rounds: where
       // an input's own faces turn sharply (cow has 8 facing against their neighbours), bisection would
       // not end.
-      if (report.rounds < kFacingRounds && facing_only_rounds < kFacingOnlyRounds && (against_s[f] || against_t[f])) {
+      if (report.rounds < kFacingRounds && facing_only_rounds < kFacingOnlyRounds && facing_bisections < facing_budget &&
+          (against_s[f] || against_t[f])) {
         const bool on_target_side = against_t[f] && (!against_s[f] || wt[f].error / target_tolerance >= ws[f].error / source_tolerance);
         if (longest_lifted_edge(T.faces[f], on_target_side ? on_target : on_source) >
             kSmallestFacing * (on_target_side ? target_edge : source_edge)) {
@@ -453,6 +459,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     }
     ++report.rounds;
     std::sort(over.begin(), over.end());
+    const bool any_over = !over.empty();
     for (const int f : facing) over.emplace_back(0.0, f);  // after every face over the tolerance
     EdgeFaces edges(T.faces);
     check();
@@ -499,9 +506,15 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       split_edge(T, edges, u, v);
       added(u);
       ++report.edge_splits;
+      facing_bisections += ratio == 0.0;
     }
     // A round that added no vertex would repeat itself (flips alone): the faces still over are reported.
-    if (T.vertices() == vertices_before) break;
+    // Where only faces facing against are left (their budget spent), the rounds go on without them, to
+    // the collapses.
+    if (T.vertices() == vertices_before) {
+      if (any_over || facing_only_rounds >= kFacingOnlyRounds) break;
+      facing_only_rounds = kFacingOnlyRounds;
+    }
   }
   if (converged && options.flip_faces_against) {
     double largest[2] = {report.source_max_error, report.max_error_percent};

@@ -6,6 +6,7 @@
 #include <utility>
 #include <cmath>
 
+#include "detail/boundary.h"
 #include "detail/edge_key.h"
 #include "detail/orientation.h"
 
@@ -33,14 +34,7 @@ InputMap::InputMap(const VerticesRef& V, const VerticesRef& S, const FacesRef& F
     for (int k = 0; k < 3; ++k) edges.emplace_back(detail::edge_key(F_(f, k), F_(f, (k + 1) % 3)), static_cast<int>(3 * f + k));
   std::sort(edges.begin(), edges.end());
   if (!sphere_) {
-    std::vector<char> on_rim(static_cast<std::size_t>(S_.rows()), 0);
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      const bool twin = (i > 0 && edges[i - 1].first == edges[i].first) ||
-                        (i + 1 < edges.size() && edges[i + 1].first == edges[i].first);
-      if (twin) continue;
-      const int f = edges[i].second / 3, k = edges[i].second % 3;
-      on_rim[static_cast<std::size_t>(F_(f, k))] = on_rim[static_cast<std::size_t>(F_(f, (k + 1) % 3))] = 1;
-    }
+    const std::vector<char> on_rim = detail::boundary_vertices(F_, S_.rows());
     for (Eigen::Index v = 0; v < S_.rows(); ++v)
       if (on_rim[static_cast<std::size_t>(v)]) rim_.emplace_back(std::atan2(S_(v, 1), S_(v, 0)), static_cast<int>(v));
     std::sort(rim_.begin(), rim_.end());
