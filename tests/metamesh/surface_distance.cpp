@@ -46,15 +46,17 @@ TEST(SurfaceDistance, AgreesWithSamplingTheTriangles) {
   }
 }
 
-// The distance to the closest of all faces, one face at a time: no grid search to get wrong.
+// The distance from p to face f of the mesh alone (a one-face surface: no grid search to get wrong).
+double distance_to_face(const Eigen::Vector3d& p, const TriangleMesh& mesh, Eigen::Index f) {
+  MatrixX3d corners(3, 3);
+  for (int k = 0; k < 3; ++k) corners.row(k) = mesh.V.row(mesh.F(f, k));
+  return distance_to_surface(p.transpose(), corners, (MatrixX3i(1, 3) << 0, 1, 2).finished()).max;
+}
+
+// The distance to the closest of all faces, one face at a time.
 double face_by_face_distance(const Eigen::Vector3d& p, const TriangleMesh& mesh) {
   double best = 1e300;
-  MatrixX3d corners(3, 3);
-  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
-  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) corners.row(k) = mesh.V.row(mesh.F(f, k));
-    best = std::min(best, distance_to_surface(p.transpose(), corners, one).max);
-  }
+  for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) best = std::min(best, distance_to_face(p, mesh, f));
   return best;
 }
 
@@ -82,18 +84,15 @@ TEST(SurfaceDistance, ClosestPointLiesOnItsFaceAtTheDistance) {
   const double diagonal = (cow.V.colwise().maxCoeff() - cow.V.colwise().minCoeff()).norm();
   std::mt19937 rng(9);
   std::uniform_real_distribution<double> u(-0.5, 0.5);
-  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
   for (int i = 0; i < 200; ++i) {
     const Eigen::Vector3d p = cow.V.row(i * 13).transpose() + 0.05 * diagonal * Eigen::Vector3d(u(rng), u(rng), u(rng));
     const ClosestPoint c = field.closest(p);
     ASSERT_GE(c.face, 0);
     ASSERT_LT(c.face, cow.F.rows());
-    MatrixX3d corners(3, 3);
-    for (int k = 0; k < 3; ++k) corners.row(k) = cow.V.row(cow.F(c.face, k));
     // The point is on the face it names, at the distance from p to that face, which is the surface's.
-    EXPECT_LT(distance_to_surface(c.point.transpose(), corners, one).max, 1e-12 * diagonal) << "point " << i;
+    EXPECT_LT(distance_to_face(c.point, cow, c.face), 1e-12 * diagonal) << "point " << i;
     EXPECT_NEAR((c.point - p).norm(), c.distance, 1e-12 * diagonal);
-    EXPECT_NEAR(distance_to_surface(p.transpose(), corners, one).max, c.distance, 1e-12 * diagonal);
+    EXPECT_NEAR(distance_to_face(p, cow, c.face), c.distance, 1e-12 * diagonal);
     EXPECT_EQ(c.distance, field(p));
   }
   EXPECT_EQ(SurfaceDistanceField(cow.V, MatrixX3i(0, 3)).closest(Eigen::Vector3d::Zero()).face, -1);
@@ -124,13 +123,12 @@ int face_by_face_closest_within(const Eigen::Vector3d& p, double radius, const T
                                 const Eigen::Vector3d& direction, int facing /* -1 against, 1 along, 0 any */) {
   int best_face = -1;
   double best = radius;
-  MatrixX3d corners(3, 3);
-  const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
   for (Eigen::Index f = 0; f < mesh.F.rows(); ++f) {
-    for (int k = 0; k < 3; ++k) corners.row(k) = mesh.V.row(mesh.F(f, k));
-    const Eigen::Vector3d n = (corners.row(1) - corners.row(0)).cross(corners.row(2) - corners.row(0)).transpose();
+    const Eigen::Vector3d a = mesh.V.row(mesh.F(f, 0)).transpose();
+    const Eigen::Vector3d n = (Eigen::Vector3d(mesh.V.row(mesh.F(f, 1)).transpose()) - a)
+                                  .cross(Eigen::Vector3d(mesh.V.row(mesh.F(f, 2)).transpose()) - a);
     if (facing != 0 && (n.dot(direction) < 0) != (facing < 0)) continue;
-    const double d = distance_to_surface(p.transpose(), corners, one).max;
+    const double d = distance_to_face(p, mesh, f);
     if (d < best) {
       best = d;
       best_face = static_cast<int>(f);
@@ -169,10 +167,7 @@ TEST(SurfaceDistance, ClosestWithinARadiusAgreesWithEveryFaceAndHonoursTheFacing
       // The face found turns the way asked, and is as close as the closest that does.
       const Eigen::Vector3d n = field.normal(c.face);
       EXPECT_EQ(n.dot(direction) < 0, facing->against) << "point " << i;
-      MatrixX3d corners(3, 3);
-      for (int k = 0; k < 3; ++k) corners.row(k) = cow.V.row(cow.F(expected, k));
-      const MatrixX3i one = (MatrixX3i(1, 3) << 0, 1, 2).finished();
-      EXPECT_NEAR(c.distance, distance_to_surface(p.transpose(), corners, one).max, 1e-12 * diagonal) << "point " << i;
+      EXPECT_NEAR(c.distance, distance_to_face(p, cow, expected), 1e-12 * diagonal) << "point " << i;
     }
   }
   EXPECT_GT(found, 30);  // both outcomes were asked for

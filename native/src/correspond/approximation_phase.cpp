@@ -392,9 +392,9 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       }
       // A face within the tolerance that faces against its input lies folded over on the surface: it
       // holds input structure (a face of T inside one input face lifts flat onto it, the same way
-      // round), and a split there takes it apart. Only splits at worst points, in their rounds: where
-      // an input's own faces turn sharply (cow has 8 facing against their neighbours), bisection would
-      // not end.
+      // round), and a split there takes it apart: at its worst point in those rounds, by bisection after,
+      // within the bounds above (where an input's own faces turn sharply, cow has 8 facing against their
+      // neighbours, bisection alone would not end).
       if (report.rounds < kFacingRounds && facing_only_rounds < kFacingOnlyRounds && facing_bisections < facing_budget &&
           (against_s[f] || against_t[f])) {
         const bool on_target_side = against_t[f] && (!against_s[f] || wt[f].error / target_tolerance >= ws[f].error / source_tolerance);

@@ -35,21 +35,13 @@ class TriangleGrid {
   const Vec3& normal(int f) const { return normals_[static_cast<std::size_t>(f)]; }
 
   // Rings of cells around p until one holds a face; a closer face then overlaps the box of that
-  // distance around p, whose cells the rings have not all covered. Ties go to the lowest face index,
-  // so the face found does not depend on the order of a cell's list.
+  // distance around p, whose cells the rings have not all covered. Ties go to the lowest face index.
   ClosestPoint closest(const Vec3& p) const {
     const detail::BoxGrid::Cell c = grid_.cell_of(p);
     double best = std::numeric_limits<double>::infinity();
     ClosestPoint found;
     auto visit = [&](int f) {
-      if (beyond_plane(p, f, best)) return true;
-      const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
-      const double d = (q - p).squaredNorm();
-      if (d < best || (d == best && f < found.face)) {
-        best = d;
-        found.point = q;
-        found.face = f;
-      }
+      keep_if_closer(p, f, best, found);
       return true;
     };
     const int largest = grid_.largest_side();
@@ -71,15 +63,8 @@ class TriangleGrid {
     ClosestPoint found;
     double best = radius * radius;
     grid_.visit_cells(grid_.cell_of(Vec3(p.array() - radius)), grid_.cell_of(Vec3(p.array() + radius)), [&](int f) {
-      if (facing && (normals_[static_cast<std::size_t>(f)].dot(facing->direction) < 0) != facing->against) return true;
-      if (beyond_plane(p, f, best)) return true;
-      const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
-      const double d = (q - p).squaredNorm();
-      if (d < best || (d == best && (found.face < 0 || f < found.face))) {
-        best = d;
-        found.point = q;
-        found.face = f;
-      }
+      if (!facing || (normals_[static_cast<std::size_t>(f)].dot(facing->direction) < 0) == facing->against)
+        keep_if_closer(p, f, best, found);
       return true;
     });
     if (found.face >= 0) found.distance = std::sqrt(best);
@@ -100,6 +85,19 @@ class TriangleGrid {
   static double cell_size(const VerticesRef& V, const FacesRef& F) {
     const detail::Box b = bounds(V);
     return std::max({2.0 * detail::mean_first_edge(V, F), (b.hi - b.lo).maxCoeff() / 200.0, 1e-12});
+  }
+
+  // Face f becomes `found` where it is closer to p than `best` (a squared distance), or as close with a
+  // lower index (so the face found does not depend on the order of a cell's list).
+  void keep_if_closer(const Vec3& p, int f, double& best, ClosestPoint& found) const {
+    if (beyond_plane(p, f, best)) return;
+    const Vec3 q = detail::closest_on_triangle(p, V_.row(F_(f, 0)), V_.row(F_(f, 1)), V_.row(F_(f, 2)));
+    const double d = (q - p).squaredNorm();
+    if (d < best || (d == best && (found.face < 0 || f < found.face))) {
+      best = d;
+      found.point = q;
+      found.face = f;
+    }
   }
 
   // Whether p lies farther from face f's plane than sqrt(squared), so farther from the face too: one dot
