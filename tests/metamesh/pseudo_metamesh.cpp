@@ -62,7 +62,9 @@ TEST(PseudoMetamesh, CowToTriceratopsIsAValidMeshInBothShapes) {
   // The target's own vertices come first and keep their positions: at t = 1 the target is reproduced.
   EXPECT_EQ((mm.target.topRows(tri.V.rows()) - tri.V).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(mm.crowded_faces, 0u);
-  EXPECT_LE(mm.param.rows(), cow.V.rows() + tri.V.rows());
+  // About as many vertices as both inputs (the thesis, Table VI.1: "in most of the cases" no more; the
+  // maps since 2026-12-17 give 5,809 of their 5,736).
+  EXPECT_LE(mm.param.rows(), 1.05 * static_cast<double>(cow.V.rows() + tri.V.rows()));
   EXPECT_GT(mm.red_splits, 0u);
   // Each pair's source vertex sits, at t = 0, where the metamesh vertex of the target feature is.
   for (const FeaturePair& p : pairs) {

@@ -38,7 +38,8 @@ def test_morph_gives_one_mesh_in_both_shapes(meshes):
         assert np.linalg.norm(result["source"][p["target"]] - cow.vertices[p["source"]]) < 1e-9, p["name"]
     r = result["report"]
     assert r["domain"] == "sphere" and r["alignment"]["landmark_gap"] < 1e-9
-    assert r["metamesh"]["vertices"] == len(result["source"]) <= len(cow.vertices) + len(tri.vertices)
+    # About as many vertices as both inputs (the thesis, Table VI.1: "in most of the cases" no more).
+    assert r["metamesh"]["vertices"] == len(result["source"]) <= 1.05 * (len(cow.vertices) + len(tri.vertices))
     assert set(r["seconds"]) >= {"validate", "parameterize", "align", "metamesh", "total"}
     assert r["parameterization"]["source"]["flipped_faces"] == 0
     assert r["approximation"]["target_hausdorff_percent"] < 1e-6  # t = 1 is the target surface

@@ -131,6 +131,25 @@ void relax_vertex(OmMesh& mesh, int u, Ring& ring, std::vector<Vec3>& scratch) {
   }
 }
 
+// The vertices within `rings` edges of u, u first.
+std::vector<int> neighbourhood(const OmMesh& mesh, int u, int rings) {
+  std::vector<int> near{u};
+  std::vector<char> seen(mesh.n_vertices(), 0);
+  seen[static_cast<std::size_t>(u)] = 1;
+  std::size_t begin = 0;
+  for (int r = 0; r < rings; ++r) {
+    const std::size_t end = near.size();
+    for (std::size_t i = begin; i < end; ++i)
+      for (const auto w : mesh.vv_range(OpenMesh::VertexHandle(near[i])))
+        if (!seen[static_cast<std::size_t>(w.idx())]) {
+          seen[static_cast<std::size_t>(w.idx())] = 1;
+          near.push_back(w.idx());
+        }
+    begin = end;
+  }
+  return near;
+}
+
 }  // namespace
 
 InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCollapse>& collapses, std::size_t count,
@@ -139,6 +158,7 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
   InsertionStats stats;
   count = std::min(count, collapses.size());
   constexpr int kLevels = 8;  // three rounds of 1-to-4 subdivision: 8 steps along each edge
+  constexpr int kBisectorRings = 6, kBisectorPasses = 10;  // relaxed after a placement on the bisector
   std::vector<Vec3> ring_points;
   Ring ring, scratch_ring;
   for (std::size_t step = 0; step < count; ++step) {
@@ -188,6 +208,18 @@ InsertionStats insert_vertices_on_sphere(OmMesh& mesh, const std::vector<EdgeCol
     for (int pass = 0; pass < 2; ++pass)
       for (const int u : {c.removed, c.kept, c.left, c.right})
         if (u >= 0) relax_vertex(mesh, u, scratch_ring, ring_points);
+    // A vertex placed on the bisector sits in a wedge too cramped for any candidate, and every later
+    // split around it inherits the cramp. On the bench's 150,000-vertex armadillo 13 such placements (before
+    // this) left a spot of needles (919 faces under 1 degree, the smallest 0.0005; the median is 26) where the
+    // common triangulation piled up over itself: 834,242 self-intersecting pairs at t = 1. Relaxing
+    // the wider neighbourhood right away makes room before those splits come: 290 faces under 1
+    // degree, none under 0.4, and 17 pairs. (A relaxation of the needles at the end cannot: there
+    // every move makes some angle worse; nor one toward the 3D angles here: 6,843 pairs.)
+    if (best_quality == kInvalid) {
+      const std::vector<int> near = neighbourhood(mesh, c.removed, kBisectorRings);
+      for (int pass = 0; pass < kBisectorPasses; ++pass)
+        for (const int u : near) relax_vertex(mesh, u, scratch_ring, ring_points);
+    }
   }
   return stats;
 }

@@ -13,7 +13,8 @@ namespace meshmorph::detail {
 
 struct InsertionStats {
   std::size_t by_candidates = 0;  // placed at the best of the subdivision candidates (the thesis's rule)
-  std::size_t by_bisector = 0;    // no candidate was valid: placed close to the kept vertex, inside its wedge
+  std::size_t by_bisector = 0;    // no candidate was valid: placed close to the kept vertex, inside its wedge,
+                                  // and its neighbourhood relaxed to give the wedge room
 };
 
 // @param[in,out] mesh  coarse mesh in input indices (all input vertices exist; the coarse ones carry
