@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "correspond/map_walk.h"
 #include "detail/orientation.h"
 #include "detail/parallel_for.h"
 
@@ -96,8 +97,13 @@ struct BarrierNewton::Solver {
   bool analyzed = false;
 };
 
-BarrierNewton::BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held)
+BarrierNewton::BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held,
+                             const SurfaceTerm* surface)
     : solver_(std::make_unique<Solver>()) {
+  if (surface) {
+    surface_ = std::make_unique<SurfaceTerm>(*surface);
+    hints_.assign(T.b.size(), -1);
+  }
   const int n = T.vertices();
   dofs_.assign(static_cast<std::size_t>(n), 2);
   for (int i = 0; i < n; ++i)
@@ -128,6 +134,41 @@ double BarrierNewton::face_energy(std::size_t f, const Face& face, const std::ve
 
 BarrierNewton::~BarrierNewton() = default;
 
+void BarrierNewton::lift_all(const CommonMesh& T, const std::vector<Vec3>& b, std::vector<Vec3>& x,
+                             std::vector<Eigen::Matrix<double, 3, 2>>* derivative) const {
+  const InputMap& target = *surface_->target;
+  const double s = surface_->scale;
+  x.resize(b.size());
+  if (derivative) derivative->assign(b.size(), Eigen::Matrix<double, 3, 2>::Zero());
+  detail::parallel_for(b.size(), [&](std::size_t i) {
+    const SurfacePoint p = target.locate(b[i], hints_[i]);
+    hints_[i] = p.face;
+    x[i] = s * target.lift(p);
+    if (!derivative || !dofs_[i]) return;
+    constexpr double h = 1e-7;
+    const bool rim = !T.sphere && T.rim[i];
+    const Mat32 U = tangent_basis(T.sphere, rim, dofs_[i], b[i]);
+    for (int k = 0; k < dofs_[i]; ++k) {
+      const Eigen::Vector2d d = h * Eigen::Vector2d::Unit(k);
+      const Vec3 moved = s * target.lift(target.locate(retract(T.sphere, rim, b[i], U, d), p.face));
+      (*derivative)[i].col(k) = (moved - x[i]) / h;
+    }
+  });
+}
+
+double BarrierNewton::surface_energy(const CommonMesh& T, const std::vector<Vec3>& b) const {
+  std::vector<Vec3> x;
+  lift_all(T, b, x, nullptr);
+  double sum = 0;
+  for (std::size_t f = 0; f < T.faces.size(); ++f) {
+    const ReferenceTriangle& r = surface_->references[f];
+    if (!(r.area > 0)) continue;
+    const Face& face = T.faces[f];
+    sum += symmetric_dirichlet(r, x[face[0]], x[face[1]], x[face[2]]);
+  }
+  return surface_->weight * sum;
+}
+
 double BarrierNewton::energy(const CommonMesh& T, const std::vector<Vec3>& b, const std::vector<Pull>& pulls) const {
   return energy_with(T, b, pulls, nullptr);
 }
@@ -147,6 +188,7 @@ double BarrierNewton::energy_with(const CommonMesh& T, const std::vector<Vec3>& 
   });
   double total = 0;
   for (const double p : partial) total += p;
+  if (surface_) total = surface_->domain_weight * total + surface_energy(T, b);
   for (const Pull& p : pulls) total += p.weight * (b[p.vertex] - p.goal).squaredNorm();
   return total;
 }
@@ -167,6 +209,9 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
     for (std::size_t f = 0; f < m; ++f)
       centres[f] = face_centre(T.b[T.faces[f][0]], T.b[T.faces[f][1]], T.b[T.faces[f][2]]);
   }
+  std::vector<Vec3> lifted;
+  std::vector<Eigen::Matrix<double, 3, 2>> lift_derivative;
+  if (surface_) lift_all(T, T.b, lifted, &lift_derivative);
   detail::parallel_for(m, [&](std::size_t f) {
     const Face& face = T.faces[f];
     double e = 0;
@@ -186,6 +231,18 @@ NewtonStep BarrierNewton::step(CommonMesh& T, const std::vector<Pull>& pulls) co
     for (int c = 0; c < 3; ++c) J.block<3, 2>(3 * c, 2 * c) = P[c] * U[face[c]];
     g_local[f] = J.transpose() * g9;
     H_local[f] = project_positive(J.transpose() * H9 * J);
+    if (!surface_) return;
+    g_local[f] *= surface_->domain_weight;
+    H_local[f] *= surface_->domain_weight;
+    const ReferenceTriangle& r = surface_->references[f];
+    if (!(r.area > 0) ||
+        !symmetric_dirichlet(r, lifted[face[0]], lifted[face[1]], lifted[face[2]], e, g9, H9))
+      return;
+    // Through the lift, linear on each face of the target's map (its second derivative is zero there).
+    J.setZero();
+    for (int c = 0; c < 3; ++c) J.block<3, 2>(3 * c, 2 * c) = lift_derivative[face[c]];
+    g_local[f] += surface_->weight * J.transpose() * g9;
+    H_local[f] += surface_->weight * project_positive(J.transpose() * H9 * J);
   });
 
   Eigen::VectorXd g = Eigen::VectorXd::Zero(unknowns_);

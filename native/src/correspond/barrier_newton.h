@@ -29,12 +29,26 @@ struct NewtonStep {
   double step = 0;  // the line search's fraction of the Newton step; 0: no progress possible
 };
 
+class InputMap;
+
+// A term on the surfaces: each face's symmetric Dirichlet from its triangle lifted onto the source
+// (fixed: `references`) to its triangle lifted onto the target through T.b (the corners' points on
+// the target's surface, times `scale`), weighted by `weight`; the domain term is weighted by
+// `domain_weight` beside it and keeps its barrier. A face whose reference has no area is left out.
+struct SurfaceTerm {
+  const InputMap* target = nullptr;
+  std::vector<ReferenceTriangle> references;
+  double scale = 1, weight = 1, domain_weight = 1;
+};
+
 class BarrierNewton {
  public:
   // @param[in] reference  per vertex of T: the positions whose triangles the energy compares T.b's with
   //                       (T.a for the map's distortion, or T.b itself for one step of a larger motion)
   // @param[in] held       per vertex: 1 where it does not move (a landmark that arrived)
-  BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held);
+  // @param[in] surface    where given, the energy is the surface term beside the domain's (SurfaceTerm)
+  BarrierNewton(const CommonMesh& T, const std::vector<Vec3>& reference, const std::vector<char>& held,
+                const SurfaceTerm* surface = nullptr);
   ~BarrierNewton();
 
   // The energy of an embedding of T (+infinity when a face has no area).
@@ -56,6 +70,13 @@ class BarrierNewton {
   int unknowns_ = 0;
   double reference_area_ = 0;
   std::vector<ReferenceTriangle> references_;
+  std::unique_ptr<SurfaceTerm> surface_;
+  mutable std::vector<int> hints_;  // per vertex: the target face its lifting was last found in
+  // Every vertex of b lifted onto the target (times the scale), and where asked the derivative of its
+  // lift along its unknowns (3 x 2, columns past its unknowns zero; by a difference of 1e-7).
+  void lift_all(const CommonMesh& T, const std::vector<Vec3>& b, std::vector<Vec3>& x,
+                std::vector<Eigen::Matrix<double, 3, 2>>* derivative) const;
+  double surface_energy(const CommonMesh& T, const std::vector<Vec3>& b) const;
   struct Solver;
   std::unique_ptr<Solver> solver_;  // the factorization's symbolic part, kept across steps
 };

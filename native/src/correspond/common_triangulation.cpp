@@ -179,7 +179,7 @@ CommonTriangulation build_one_way(const VerticesRef& Vs, const FacesRef& Fs, con
     throw LandmarksStalled{e.what()};
   }
   certify(report.landmarks);
-  report.distortion = correspond::relax_distortion(T, landmarks, options.keep_going);
+  report.distortion = correspond::relax_distortion(T, landmarks, source, target, options.keep_going);
   certify(report.distortion);
 
   correspond::Lifting on_source, on_target;

@@ -299,26 +299,76 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
   return report;
 }
 
-PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const KeepGoing& keep_going,
-                             int max_iterations) {
+namespace {
+
+// Every vertex of an embedding lifted onto an input.
+std::vector<Vec3> lifted(const std::vector<Vec3>& E, const InputMap& input) {
+  std::vector<Vec3> x(E.size());
+  int hint = -1;  // consecutive vertices are often neighbours
+  for (std::size_t i = 0; i < E.size(); ++i) {
+    const SurfacePoint p = input.locate(E[i], hint);
+    x[i] = input.lift(p);
+    hint = p.face;
+  }
+  return x;
+}
+
+double triangle_area(const std::vector<Vec3>& x, const Face& f) {
+  return 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm();
+}
+
+}  // namespace
+
+PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const InputMap& source,
+                             const InputMap& target, const KeepGoing& keep_going, int max_iterations) {
   const auto start = Clock::now();
   PhaseReport report;
   std::vector<char> held(T.b.size(), 0);
   for (const Landmark& l : landmarks) held[l.vertex] = 1;
-  const BarrierNewton solver(T, T.a, held);
-  // The energy is at least 4 per unit area, exactly 4 where every face's map is a rotation (T.b a turned
-  // copy of T.a: one pair, identical inputs): nothing to relax then, and a Newton step on a T as large as
-  // an input's map (the factorization alone takes seconds at 150,000 vertices) would change nothing.
+  const std::vector<Vec3> on_source = lifted(T.a, source), on_target = lifted(T.b, target);
+  SurfaceTerm term;
+  term.target = &target;
+  double source_area = 0, target_area = 0;
+  for (const Face& f : T.faces) {
+    // A face lifted onto no area of the source has no shape to keep: the domain term alone holds it.
+    term.references.push_back(triangle_area(on_source, f) > 0 ? make_reference(on_source[f[0]], on_source[f[1]], on_source[f[2]])
+                                                               : ReferenceTriangle{});
+    if (!(term.references.back().area > 0)) term.references.back() = ReferenceTriangle{};
+    source_area += term.references.back().area;
+    target_area += triangle_area(on_target, f);
+  }
+  // The target's surface scaled to the source's area: the energy then judges the map's shape, not the
+  // two surfaces' sizes.
+  term.scale = std::sqrt(source_area / std::max(target_area, 1e-300));
+  const BarrierNewton domains(T, T.a, held);
+  const double domain_area = domains.reference_area();
+  const auto surface_distortion = [&] {
+    SurfaceTerm alone = term;
+    alone.domain_weight = 0;
+    return BarrierNewton(T, T.a, held, &alone).energy(T, T.b, {}) / std::max(source_area, 1e-300);
+  };
+  // Rigid between the domains (one pair, or identical inputs: T.b a turned copy of T.a): nothing to
+  // relax, and a Newton step on a T as large as an input's map (the factorization alone takes seconds
+  // at 150,000 vertices) would change nothing.
   constexpr double kRigid = 4 * (1 + 1e-9);
-  const bool rigid = solver.energy(T, T.b, {}) <= kRigid * solver.reference_area();
-  while (!rigid && report.iterations < max_iterations) {
-    check_cancel(keep_going);
-    const NewtonStep step = solver.step(T, {});
-    ++report.iterations;
-    if (step.step == 0 || step.energy_before - step.energy_after < 1e-4 * step.energy_before) break;
+  if (domains.energy(T, T.b, {}) > kRigid * domain_area && source_area > 0) {
+    // Per unit area, the surfaces' term and half the domains': the domains' term keeps its barrier
+    // (a face flat in a domain is infinite there) and holds T's faces where the surfaces alone would
+    // stretch them far across a map's squeezed parts (on the 11 example sets, a weight of 0.3–0.7
+    // gave about half the faces facing against of the domain's term alone; 0.1 and 1 gave more).
+    constexpr double kDomainWeight = 0.5;
+    term.weight = domain_area / source_area;
+    term.domain_weight = kDomainWeight;
+    const BarrierNewton solver(T, T.a, held, &term);
+    while (report.iterations < max_iterations) {
+      check_cancel(keep_going);
+      const NewtonStep step = solver.step(T, {});
+      ++report.iterations;
+      if (step.step == 0 || step.energy_before - step.energy_after < 1e-4 * step.energy_before) break;
+    }
   }
   for (const Landmark& l : landmarks) report.landmark_error = std::max(report.landmark_error, (T.b[l.vertex] - l.goal).norm());
-  report.energy = solver.energy(T, T.b, {}) / solver.reference_area();
+  report.energy = surface_distortion();
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "correspond/barrier_newton.h"
+#include "correspond/map_walk.h"
 #include "meshmorph/correspond/common_triangulation.h"
 
 namespace meshmorph::correspond {
@@ -37,8 +38,11 @@ void check_cancel(const KeepGoing& keep_going);
 PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, const std::vector<std::string>& names,
                            const KeepGoing& keep_going);
 
-// Phase 2. Newton on the distortion alone, landmarks held, until it stops improving (bounded).
-PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const KeepGoing& keep_going,
-                             int max_iterations = 40);
+// Phase 2. With the landmarks held, Newton on the distortion of the map between the two surfaces:
+// each face of T lifted onto the source (T.a holds still) against the same face lifted onto the
+// target through T.b (SurfaceTerm), beside the domains' own term, which keeps the barrier. Until it
+// stops improving (bounded). The report's energy is the surfaces' term per unit area (4: isometric).
+PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmarks, const InputMap& source,
+                             const InputMap& target, const KeepGoing& keep_going, int max_iterations = 40);
 
 }  // namespace meshmorph::correspond
