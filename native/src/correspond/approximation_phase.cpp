@@ -107,6 +107,29 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   return sampled;
 }
 
+// Whether a split of (u, v) at a (in T.a's domain) and b (in T.b's) puts the new vertex within
+// 1e-8 of a corner of a face beside it, in either domain (both are of unit size). Where a map squeezes
+// much surface into a sliver of its domain, caps there (faces with their corners nearly on one line)
+// were split again and again next to their third corner, down to edges of 1e-11, whose faces have no
+// area on the surfaces (the metamesh then failed its check).
+bool split_next_to_a_corner(const CommonMesh& T, const EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b) {
+  constexpr double kNear = 1e-8;
+  for (const auto& [E, p] : {std::pair<const std::vector<Vec3>*, Vec3>{&T.a, a}, {&T.b, b}})
+    for (const int f : edges.of(u, v)) {
+      if (f < 0) continue;
+      for (const int w : T.faces[static_cast<std::size_t>(f)])
+        if (((*E)[w] - p).norm() < kNear) return true;
+    }
+  return false;
+}
+
+bool midpoint_next_to_a_corner(const CommonMesh& T, const EdgeFaces& edges, int u, int v) {
+  const std::array<int, 2> sides = edges.of(u, v);
+  const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
+  return split_next_to_a_corner(T, edges, u, v, domain_midpoint(T.sphere, rim_edge, T.a[u], T.a[v]),
+                                domain_midpoint(T.sphere, rim_edge, T.b[u], T.b[v]));
+}
+
 // A point of the domain: the corners' combination, back onto the sphere (or, on the disk's rim, the circle).
 Vec3 domain_point(bool onto_unit, const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& w) {
   Vec3 x = w[0] * p + w[1] * q + w[2] * r;
@@ -157,7 +180,7 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   const Vec3 w(1 - mu, mu, 0);
   const Vec3 a = domain_point(T.sphere || rim_edge, T.a[u], T.a[v], T.a[u], w);
   const Vec3 b = domain_point(T.sphere || rim_edge, T.b[u], T.b[v], T.b[u], w);
-  if (!split_keeps_positive(T, edges, u, v, a, b)) return false;
+  if (!split_keeps_positive(T, edges, u, v, a, b) || split_next_to_a_corner(T, edges, u, v, a, b)) return false;
   touch_edge(u, v);
   split_edge_at(T, edges, u, v, a, b);
   added(u);
@@ -494,9 +517,9 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       for (int k = 1; k < 3; ++k)
         if (length(face[k], face[(k + 1) % 3]) > length(face[longest], face[(longest + 1) % 3])) longest = k;
       const int u = face[longest], v = face[(longest + 1) % 3];
-      if (!midpoint_split_keeps_positive(T, edges, u, v)) {
+      if (!midpoint_split_keeps_positive(T, edges, u, v) || midpoint_next_to_a_corner(T, edges, u, v)) {
         // A sliver (its corners nearly on one line in the domain, where rounding puts the midpoint on
-        // the far side): flipping its longest edge removes it, where both embeddings allow.
+        // the far side, or only near it): flipping its longest edge removes it, where both embeddings allow.
         ++report.refused_splits;
         touch_edge(u, v);
         if (flip_edge(T, edges, u, v)) ++report.edge_flips;
