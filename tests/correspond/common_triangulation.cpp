@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -156,6 +157,54 @@ TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTol
     EXPECT_LE(f.hausdorff_percent, 0.26) << at_source;
     EXPECT_LE(f.facing_against, g.facing_against) << at_source;
   }
+}
+
+// A twist about the mesh's longest box axis (up to 20 degrees at its ends) and a bend across it (10 %
+// of the half length at the ends): nearly an isometry, with an exact inverse (the axis coordinate stays).
+struct TwistAndBend {
+  Eigen::Vector3d centre;
+  double half_length = 1;
+  int x = 0, y = 1, z = 2;  // the longest axis first
+
+  explicit TwistAndBend(const MatrixX3d& V) {
+    const Eigen::Vector3d lo = V.colwise().minCoeff(), hi = V.colwise().maxCoeff(), size = hi - lo;
+    centre = 0.5 * (lo + hi);
+    size.maxCoeff(&x);
+    y = (x + 1) % 3;
+    z = (x + 2) % 3;
+    half_length = 0.5 * size[x];
+  }
+  Eigen::Vector3d move(const Eigen::Vector3d& p, double sign) const {
+    const Eigen::Vector3d q = p - centre;
+    const double s = q[x] / half_length, a = sign * 20 * M_PI / 180 * s, bend = 0.1 * half_length * s * s;
+    Eigen::Vector3d out = q;
+    // Forward: twist, then bend; back: unbend, then untwist.
+    const double qy = sign > 0 ? q[y] : q[y] - bend;
+    out[y] = std::cos(a) * qy - std::sin(a) * q[z] + (sign > 0 ? bend : 0.0);
+    out[z] = std::sin(a) * qy + std::cos(a) * q[z];
+    return out + centre;
+  }
+};
+
+TEST(CommonTriangulation, TheMapBetweenTheLandmarksFollowsTheSurfaces) {
+  // The cow against itself twisted and bent, with 10 exact landmarks: the right map is the identity.
+  // The distortion phase measures each face of T lifted onto both surfaces; measured between the two
+  // domains instead (the surfaces' term weighted 0), points slide 8.7 % of the diagonal on average
+  // (the two sphere maps squeeze the legs differently); 5.4 % with it.
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh cow = read_mesh(data + "/cow.off").mesh;
+  const TwistAndBend d(cow.V);
+  TriangleMesh bent = cow;
+  for (Eigen::Index i = 0; i < bent.V.rows(); ++i) bent.V.row(i) = d.move(cow.V.row(i).transpose(), 1).transpose();
+  std::vector<FeaturePair> pairs;
+  for (int k = 0; k < 10; ++k) pairs.push_back({37 + 290 * k, 37 + 290 * k, "v" + std::to_string(37 + 290 * k)});
+  const MorphResult r = common_morph(cow, bent, pairs);
+  expect_certified(r);
+  double sum = 0;
+  for (Eigen::Index i = 0; i < r.source.rows(); ++i)
+    sum += (d.move(r.target.row(i).transpose(), -1) - r.source.row(i).transpose()).norm();
+  const double mean_percent = 100 * sum / static_cast<double>(r.source.rows()) / diagonal(cow.V);
+  EXPECT_LT(mean_percent, 7.0);
 }
 
 TEST(CommonTriangulation, DisksGiveAValidDiskWithinTheToleranceAtBothEnds) {
