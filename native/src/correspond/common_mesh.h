@@ -71,8 +71,13 @@ struct EdgeQuad {
 };
 bool edge_quad(const CommonMesh& T, const EdgeFaces& edges, int u, int v, EdgeQuad& quad);
 
-// Replaces the edge (u, v) by (w, z) where that keeps both embeddings positive (exact test) and (w, z)
-// is not an edge already; the two faces keep their indices. Returns whether it flipped.
+// Whether a triangle of a domain is collinear up to rounding: twice its area where the orientation
+// test measures it is at most 1e-10 of its longest edge squared.
+bool flat_in_domain(bool sphere, const Vec3& p, const Vec3& q, const Vec3& r);
+
+// Replaces the edge (u, v) by (w, z) where that keeps both embeddings positive (exact test), makes no
+// face flat_in_domain, and (w, z) is not an edge already; the two faces keep their indices. Returns
+// whether it flipped.
 bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
 
 // Positions and faces as the library's row-major arrays (for the point locator and the results).

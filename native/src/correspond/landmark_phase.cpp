@@ -344,6 +344,7 @@ PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmar
   const double domain_area = domains.reference_area();
   const auto surface_distortion = [&] {
     SurfaceTerm alone = term;
+    alone.weight = 1;
     alone.domain_weight = 0;
     return BarrierNewton(T, T.a, held, &alone).energy(T, T.b, {}) / std::max(source_area, 1e-300);
   };

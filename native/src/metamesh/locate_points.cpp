@@ -11,7 +11,6 @@
 
 #include "detail/box_grid.h"
 #include "detail/cancel_check.h"
-#include "detail/edge_key.h"
 #include "detail/parallel_for.h"
 #include "meshmorph/error.h"
 
@@ -70,20 +69,30 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
     : S_(S), F_(F), domain_(domain) {
   MESHMORPH_REQUIRE(F.rows() > 0, InvalidMeshError, "cannot locate points on a mesh without faces");
   grid_ = std::make_unique<Grid>();
-  // Neighbours across edges: the two directed copies of an edge meet when sorted by (min, max).
-  std::vector<std::pair<long long, int>> edges;  // (edge key, 3 * f + k)
-  edges.reserve(static_cast<std::size_t>(3 * F_.rows()));
+  // Neighbours across edges: the two directed copies of an edge meet in the bucket of their smaller
+  // vertex (a counting sort by it: linear, where sorting all edge keys cost a tenth of a morph whose
+  // refinement builds a locator of T every round), and there by their larger one.
+  const Eigen::Index n = F_.rows() > 0 ? F_.maxCoeff() + 1 : 0;
+  std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      edges.emplace_back(detail::edge_key(F_(f, k), F_(f, (k + 1) % 3)), static_cast<int>(3 * f + k));
-    }
-  std::sort(edges.begin(), edges.end());
-  across_.assign(edges.size(), -1);
-  for (std::size_t i = 0; i + 1 < edges.size(); ++i)
-    if (edges[i].first == edges[i + 1].first) {
-      across_[static_cast<std::size_t>(edges[i].second)] = edges[i + 1].second / 3;
-      across_[static_cast<std::size_t>(edges[i + 1].second)] = edges[i].second / 3;
-    }
+    for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3))) + 1];
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v) start[v + 1] += start[v];
+  std::vector<int> bucket(static_cast<std::size_t>(3 * F_.rows()));  // 3 * f + k, by smaller vertex
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (Eigen::Index f = 0; f < F_.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      bucket[static_cast<std::size_t>(fill[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3)))]++)] =
+          static_cast<int>(3 * f + k);
+  const auto larger = [this](int e) { return std::max(F_(e / 3, e % 3), F_(e / 3, (e % 3 + 1) % 3)); };
+  across_.assign(bucket.size(), -1);
+  for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v)
+    for (int i = start[v]; i < start[v + 1]; ++i)
+      for (int j = i + 1; j < start[v + 1]; ++j) {
+        const int a = bucket[static_cast<std::size_t>(i)], b = bucket[static_cast<std::size_t>(j)];
+        if (larger(a) != larger(b)) continue;
+        across_[static_cast<std::size_t>(a)] = b / 3;
+        across_[static_cast<std::size_t>(b)] = a / 3;
+      }
 }
 
 // Visibility walk: from face `from`, across the edge that q lies beyond (the corner opposite it has
