@@ -18,7 +18,9 @@ struct CorrespondPhaseReport {
   int edge_splits = 0;        // remeshing where the landmarks' pull stalled
   int weight_raises = 0;      // times the pull was made stronger
   double landmark_error = 0;  // largest distance of a landmark from its partner in the target's domain
-  double energy = 0;          // symmetric Dirichlet of the map between the two embeddings per unit area (4: rigid)
+  // Symmetric Dirichlet per unit area (4: rigid) of the map between the two embeddings (landmark phase),
+  // or between T lifted onto the two surfaces (distortion phase).
+  double energy = 0;
   bool carried_by_cage = false;  // landmarks: all carried at once by the landmark cage's map
   bool fold_free_source = false, fold_free_target = false;  // T after this phase, certified by exact tests
   double seconds = 0;
