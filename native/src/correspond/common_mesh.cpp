@@ -1,7 +1,5 @@
 #include "correspond/common_mesh.h"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 
@@ -141,15 +139,6 @@ bool edge_quad(const CommonMesh& T, const EdgeFaces& edges, int u, int v, EdgeQu
   return found == 3 && quad.w != quad.z;
 }
 
-bool flat_in_domain(bool sphere, const Vec3& p, const Vec3& q, const Vec3& r) {
-  // Twice the area where the orientation test measures it (on the sphere det(p, q, r), the tangent-plane
-  // area for a small face), against the longest chord squared: collinear up to rounding.
-  constexpr double kFlat = 1e-10;
-  const double longest = std::max({(q - p).squaredNorm(), (r - q).squaredNorm(), (p - r).squaredNorm()});
-  const double twice_area = sphere ? std::abs(p.dot(q.cross(r))) : std::abs((q - p).x() * (r - p).y() - (q - p).y() * (r - p).x());
-  return twice_area <= kFlat * longest;
-}
-
 bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
   EdgeQuad q{};
   if (!edge_quad(T, edges, u, v, q)) return false;
@@ -162,7 +151,7 @@ bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v) {
   for (const std::vector<Vec3>* E : {&T.a, &T.b}) {
     const std::vector<Vec3>& P = *E;
     if (!detail::positive(T.sphere, P[u], P[q.z], P[q.w]) || !detail::positive(T.sphere, P[q.z], P[v], P[q.w]) ||
-        flat_in_domain(T.sphere, P[u], P[q.z], P[q.w]) || flat_in_domain(T.sphere, P[q.z], P[v], P[q.w]))
+        detail::flat_up_to_rounding(T.sphere, P[u], P[q.z], P[q.w]) || detail::flat_up_to_rounding(T.sphere, P[q.z], P[v], P[q.w]))
       return false;
   }
   const int f0 = q.faces[0], f1 = q.faces[1];

@@ -71,12 +71,8 @@ struct EdgeQuad {
 };
 bool edge_quad(const CommonMesh& T, const EdgeFaces& edges, int u, int v, EdgeQuad& quad);
 
-// Whether a triangle of a domain is collinear up to rounding: twice its area where the orientation
-// test measures it is at most 1e-10 of its longest edge squared.
-bool flat_in_domain(bool sphere, const Vec3& p, const Vec3& q, const Vec3& r);
-
 // Replaces the edge (u, v) by (w, z) where that keeps both embeddings positive (exact test), makes no
-// face flat_in_domain, and (w, z) is not an edge already; the two faces keep their indices. Returns
+// face detail::flat_up_to_rounding, and (w, z) is not an edge already; the two faces keep their indices. Returns
 // whether it flipped.
 bool flip_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "correspond/approximation_phase.h"
 #include "correspond/landmark_cage.h"
 #include "correspond/symmetric_dirichlet.h"
 #include "detail/orientation.h"
@@ -301,20 +302,19 @@ PhaseReport pull_landmarks(CommonMesh& T, std::vector<Landmark>& landmarks, cons
 
 namespace {
 
-// Every vertex of an embedding lifted onto an input.
-std::vector<Vec3> lifted(const std::vector<Vec3>& E, const InputMap& input) {
-  std::vector<Vec3> x(E.size());
-  int hint = -1;  // consecutive vertices are often neighbours
-  for (std::size_t i = 0; i < E.size(); ++i) {
-    const SurfacePoint p = input.locate(E[i], hint);
-    x[i] = input.lift(p);
-    hint = p.face;
+// The surfaces' term alone per unit area of the source: each face of T.b lifted onto the target (scaled)
+// against its reference lifted onto the source; 4 where the map between the surfaces is a rotation.
+double surface_distortion(const CommonMesh& T, const SurfaceTerm& term, double source_area) {
+  Lifting on_target;
+  lift(T, T.b, *term.target, on_target);
+  double sum = 0;
+  for (std::size_t f = 0; f < T.faces.size(); ++f) {
+    if (!(term.references[f].area > 0)) continue;
+    const Face& face = T.faces[f];
+    sum += symmetric_dirichlet(term.references[f], term.scale * on_target.x[face[0]], term.scale * on_target.x[face[1]],
+                               term.scale * on_target.x[face[2]]);
   }
-  return x;
-}
-
-double triangle_area(const std::vector<Vec3>& x, const Face& f) {
-  return 0.5 * (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm();
+  return sum / std::max(source_area, 1e-300);
 }
 
 }  // namespace
@@ -325,29 +325,24 @@ PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmar
   PhaseReport report;
   std::vector<char> held(T.b.size(), 0);
   for (const Landmark& l : landmarks) held[l.vertex] = 1;
-  const std::vector<Vec3> on_source = lifted(T.a, source), on_target = lifted(T.b, target);
+  Lifting on_source, on_target;
+  lift(T, T.a, source, on_source);
+  lift(T, T.b, target, on_target);
   SurfaceTerm term;
   term.target = &target;
-  double source_area = 0, target_area = 0;
+  double source_area = 0;
   for (const Face& f : T.faces) {
     // A face lifted onto no area of the source has no shape to keep: the domain term alone holds it.
-    term.references.push_back(triangle_area(on_source, f) > 0 ? make_reference(on_source[f[0]], on_source[f[1]], on_source[f[2]])
-                                                               : ReferenceTriangle{});
-    if (!(term.references.back().area > 0)) term.references.back() = ReferenceTriangle{};
+    const std::vector<Vec3>& x = on_source.x;
+    const bool flat = !((x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]).norm() > 0);
+    term.references.push_back(flat ? ReferenceTriangle{} : make_reference(x[f[0]], x[f[1]], x[f[2]]));
     source_area += term.references.back().area;
-    target_area += triangle_area(on_target, f);
   }
   // The target's surface scaled to the source's area: the energy then judges the map's shape, not the
   // two surfaces' sizes.
-  term.scale = std::sqrt(source_area / std::max(target_area, 1e-300));
+  term.scale = std::sqrt(source_area / std::max(lifted_area(T.faces, on_target), 1e-300));
   const BarrierNewton domains(T, T.a, held);
   const double domain_area = domains.reference_area();
-  const auto surface_distortion = [&] {
-    SurfaceTerm alone = term;
-    alone.weight = 1;
-    alone.domain_weight = 0;
-    return BarrierNewton(T, T.a, held, &alone).energy(T, T.b, {}) / std::max(source_area, 1e-300);
-  };
   // Rigid between the domains (one pair, or identical inputs: T.b a turned copy of T.a): nothing to
   // relax, and a Newton step on a T as large as an input's map (the factorization alone takes seconds
   // at 150,000 vertices) would change nothing.
@@ -369,7 +364,7 @@ PhaseReport relax_distortion(CommonMesh& T, const std::vector<Landmark>& landmar
     }
   }
   for (const Landmark& l : landmarks) report.landmark_error = std::max(report.landmark_error, (T.b[l.vertex] - l.goal).norm());
-  report.energy = surface_distortion();
+  report.energy = surface_distortion(T, term, source_area);
   report.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
 }

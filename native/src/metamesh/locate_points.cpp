@@ -72,7 +72,7 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
   // Neighbours across edges: the two directed copies of an edge meet in the bucket of their smaller
   // vertex (a counting sort by it: linear, where sorting all edge keys cost a tenth of a morph whose
   // refinement builds a locator of T every round), and there by their larger one.
-  const Eigen::Index n = F_.rows() > 0 ? F_.maxCoeff() + 1 : 0;
+  const Eigen::Index n = F_.maxCoeff() + 1;
   std::vector<int> start(static_cast<std::size_t>(n) + 1, 0);
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
     for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3))) + 1];
