@@ -68,16 +68,26 @@ FlatteningResult flatten_to_sphere(const VerticesRef& V, const FacesRef& F, cons
   const double chi_s = total_area / static_cast<double>(F.rows());  // mean triangle area (IV.62)
   const double threshold = options.move_threshold * total_edge / static_cast<double>(F.rows());
 
+  // Each face's angle and area at each of its corners, as the curvature sums them; a move changes only
+  // the faces around the vertex moved, so those are measured again and the sums read the rest.
+  std::vector<double> angle(3 * static_cast<std::size_t>(F.rows())), area(3 * static_cast<std::size_t>(F.rows()));
+  auto measure_face = [&](int f) {
+    for (int corner = 0; corner < 3; ++corner) {
+      const Eigen::Vector3d v = point(F(f, corner)), a = point(F(f, (corner + 1) % 3)), b = point(F(f, (corner + 2) % 3));
+      angle[3 * f + corner] = angle_at(v, a, b);
+      area[3 * f + corner] = 0.5 * (a - v).cross(b - v).norm();
+    }
+  };
+  for (Eigen::Index f = 0; f < F.rows(); ++f) measure_face(static_cast<int>(f));
   auto curvature = [&](int v) {  // K_S of IV.62
-    double angles = 0, area = 0;
+    double angles = 0, around = 0;
     for (int k = adjacency.face_start[v]; k < adjacency.face_start[v + 1]; ++k) {
       const int f = adjacency.faces[k];
       const int corner = F(f, 0) == v ? 0 : (F(f, 1) == v ? 1 : 2);
-      const Eigen::Vector3d a = point(F(f, (corner + 1) % 3)), b = point(F(f, (corner + 2) % 3));
-      angles += angle_at(point(v), a, b);
-      area += 0.5 * (a - point(v)).cross(b - point(v)).norm();
+      angles += angle[3 * f + corner];
+      around += area[3 * f + corner];
     }
-    return (2 * M_PI - angles) / (chi_s + area / 3.0);
+    return (2 * M_PI - angles) / (chi_s + around / 3.0);
   };
 
   // Max-heap on |K_S| with lazy deletion: an entry is current when its stamp matches.
@@ -107,6 +117,7 @@ FlatteningResult flatten_to_sphere(const VerticesRef& V, const FacesRef& F, cons
       if ((barycentre - point(v)).norm() <= threshold) continue;
       P.row(v) = barycentre.transpose();
       ++result.moves;
+      for (int k = adjacency.face_start[v]; k < adjacency.face_start[v + 1]; ++k) measure_face(adjacency.faces[k]);
       auto requeue = [&](int u) { heap.push({std::abs(curvature(u)), {u, ++stamp[u]}}); };
       requeue(v);
       for (int k = begin; k < end; ++k) requeue(adjacency.ring[k]);
@@ -115,6 +126,7 @@ FlatteningResult flatten_to_sphere(const VerticesRef& V, const FacesRef& F, cons
     const Eigen::RowVector3d centre = P.colwise().mean();
     P.rowwise() -= centre;
     P /= P.rowwise().norm().maxCoeff();
+    for (Eigen::Index f = 0; f < F.rows(); ++f) measure_face(static_cast<int>(f));  // areas scale with P
     if (project_if_star_shaped(P, F, result.S)) {
       result.star_shaped = true;
       return result;
