@@ -116,6 +116,11 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
   EXPECT_LE(at1.hausdorff_percent, 0.26);
   EXPECT_NEAR(at0.area_ratio, 1.0, 0.01);
   EXPECT_NEAR(at1.area_ratio, 1.0, 0.01);
+  // The splits for the mean (RefineOptions::mean_share) bring the mean from 0.039 % and 0.036 % of the
+  // diagonal to 0.027 % and 0.025 %, stopped by the vertex bound (0.95 times both inputs' count).
+  EXPECT_LT(at0.mean_percent, 0.03);
+  EXPECT_LT(at1.mean_percent, 0.03);
+  EXPECT_GT(r.report.correspondence->approximation.mean_rounds, 0);
   // Fewer vertices than the two inputs have together: the refinement inserts points on each input in
   // turn, and the collapses take out those both shapes can do without (1.48 times the sum without them).
   EXPECT_GT(r.report.correspondence->approximation.edge_collapses, 0);

@@ -36,10 +36,11 @@ void keep_worse(WorstPoint& worst, const WorstPoint& candidate) {
 
 // The bound of the faces marked dirty (see the header), with the point where it is reached, written into
 // `worst`; +infinity where a walk gave up. `in_T` holds the face of T of every input vertex from the
-// round before (-1: none yet); only those in dirty faces are located again, from there.
+// round before (-1: none yet); only those in dirty faces are located again, from there, and their
+// distance to the lifted T at the same point of the domain goes into vertex_error.
 std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const InputMap& input, const Lifting& lifted,
-                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<WorstPoint>& worst,
-                        const KeepGoing& keep_going) {
+                        const std::vector<char>& dirty, std::vector<int>& in_T, std::vector<double>& vertex_error,
+                        std::vector<WorstPoint>& worst, const KeepGoing& keep_going) {
   const std::size_t m = T.faces.size();
   worst.resize(m);
   for (std::size_t f = 0; f < m; ++f)
@@ -50,6 +51,7 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
   check();
   const std::size_t ni = static_cast<std::size_t>(input.S().rows());
   in_T.resize(ni, -1);
+  vertex_error.resize(ni, 0.0);
   if (std::find(in_T.begin(), in_T.end(), -1) != in_T.end()) {  // points without a hint: they need the grid
     locator.build_grid();
     check();
@@ -74,7 +76,7 @@ std::size_t face_errors(const CommonMesh& T, const std::vector<Vec3>& E, const I
     const Face& f = T.faces[at[j].face];
     const Vec3 value = at[j].bary[0] * lifted.x[f[0]] + at[j].bary[1] * lifted.x[f[1]] + at[j].bary[2] * lifted.x[f[2]];
     WorstPoint here;
-    here.error = (value - input.V().row(static_cast<Eigen::Index>(j)).transpose()).norm();
+    here.error = vertex_error[j] = (value - input.V().row(static_cast<Eigen::Index>(j)).transpose()).norm();
     here.kind = WorstPoint::kInside;
     here.bary = at[j].bary;
     keep_worse(worst[at[j].face], here);
@@ -176,6 +178,7 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   }
   if (mu < kNearCorner || mu > 1 - kNearCorner) return false;
   const std::array<int, 2> sides = edges.of(u, v);
+  if (sides[0] < 0 && sides[1] < 0) return false;  // no such edge (any more)
   const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
   const Vec3 w(1 - mu, mu, 0);
   const Vec3 a = domain_point(T.sphere || rim_edge, T.a[u], T.a[v], T.a[u], w);
@@ -209,6 +212,45 @@ double surface_area(const InputMap& input) {
     sum += 0.5 * (b - a).cross(c - a).norm();
   }
   return sum;
+}
+
+// Each input vertex's share of the surface: a third of its faces' areas (they sum to the surface's).
+std::vector<double> vertex_areas(const InputMap& input) {
+  std::vector<double> area(static_cast<std::size_t>(input.V().rows()), 0.0);
+  for (Eigen::Index f = 0; f < input.F().rows(); ++f) {
+    const Vec3 a = input.V().row(input.F()(f, 0)), b = input.V().row(input.F()(f, 1)), c = input.V().row(input.F()(f, 2));
+    const double third = (b - a).cross(c - a).norm() / 6.0;
+    for (int k = 0; k < 3; ++k) area[static_cast<std::size_t>(input.F()(f, k))] += third;
+  }
+  return area;
+}
+
+// The faces of T whose splits bring the shape's mean distance from its input to `mean_target`: the
+// mean is estimated from the input's vertices (each one's distance to the lifted T over it, weighted by
+// its area), and the faces holding the most of that sum are taken, largest first, until they hold
+// 1.5 times the excess (a split takes away about three quarters of a face's part). Each face taken
+// is added to `chosen` with its share of the target (to compare with the other side).
+void faces_for_the_mean(std::size_t faces, const std::vector<int>& in_T, const std::vector<double>& vertex_error,
+                        const std::vector<double>& vertex_area, double mean_target, std::vector<double>& chosen) {
+  std::vector<double> part(faces, 0.0);
+  double sum = 0, area = 0;
+  for (std::size_t j = 0; j < in_T.size(); ++j) {
+    area += vertex_area[j];
+    if (in_T[j] < 0) continue;
+    part[static_cast<std::size_t>(in_T[j])] += vertex_area[j] * vertex_error[j];
+    sum += vertex_area[j] * vertex_error[j];
+  }
+  const double allowed = mean_target * area;
+  if (!(sum > allowed)) return;
+  std::vector<int> order(faces);
+  for (std::size_t f = 0; f < faces; ++f) order[f] = static_cast<int>(f);
+  std::sort(order.begin(), order.end(), [&part](int x, int y) { return part[x] > part[y]; });
+  double taken = 0;
+  for (const int f : order) {
+    if (taken >= 1.5 * (sum - allowed) || part[f] <= 0) break;
+    taken += part[f];
+    chosen[f] = std::max(chosen[f], part[f] / allowed);
+  }
 }
 
 }  // namespace
@@ -357,6 +399,13 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   std::vector<WorstPoint> ws, wt;
   std::vector<char> against_s, against_t;
   std::vector<int> source_in_T, target_in_T;
+  std::vector<double> source_vertex_error, target_vertex_error;
+  const std::vector<double> source_vertex_area = vertex_areas(source), target_vertex_area = vertex_areas(target);
+  // Refining toward the mean ends a little under both inputs' vertex count together (issue 11's size
+  // bound; the faces facing against may be split after it), and after this many rounds.
+  const int mean_vertex_cap =
+      std::min<int>(max_vertices, static_cast<int>(0.95 * static_cast<double>(source.V().rows() + target.V().rows())));
+  constexpr int kMeanRounds = 16;
   std::vector<Face> before;  // T's faces in the round before: a face that changed is measured again
   int collapse_rounds = 0;
   // Sweeps of one collapse pass: each tries only the vertices the one before changed or held back.
@@ -383,9 +432,9 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     check();
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
-    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, ws, keep_going);
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, source_vertex_error, ws, keep_going);
     check();
-    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, wt, keep_going);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, target_vertex_error, wt, keep_going);
     check();
     against_s.resize(T.faces.size(), 0);
     against_t.resize(T.faces.size(), 0);
@@ -459,6 +508,14 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         };
         follow(ws);
         follow(wt);
+        // A worst point on an edge names its ends: they take their new numbers too.
+        for (auto* worst : {&ws, &wt})
+          for (WorstPoint& w : *worst)
+            if (w.kind == WorstPoint::kOnEdge) {
+              w.u = c.vertex_map[static_cast<std::size_t>(w.u)];
+              w.v = c.vertex_map[static_cast<std::size_t>(w.v)];
+              if (w.u < 0 || w.v < 0) w = WorstPoint{};
+            }
         follow(against_s);
         follow(against_t);
         follow(changed);
@@ -473,9 +530,28 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         ++report.rounds;
         continue;
       }
+      collapse_rounds = options.collapse_passes;  // nothing went: another pass on the same T would not either
     }
     converged = over.empty() && facing.empty();
-    if (converged || report.rounds >= kMaxRounds) break;
+    // Within the tolerance everywhere and done collapsing: the faces that hold most of the distance
+    // between the shapes and their inputs on average are split, for the mean (options.mean_share).
+    std::vector<double> mean_s(T.faces.size(), 0.0), mean_t(T.faces.size(), 0.0);
+    if (converged && !exact && options.mean_share > 0 && collapse_rounds >= options.collapse_passes &&
+        report.mean_rounds < kMeanRounds && T.vertices() < mean_vertex_cap && report.rounds < kMaxRounds) {
+      faces_for_the_mean(T.faces.size(), source_in_T, source_vertex_error, source_vertex_area,
+                         options.mean_share * source_tolerance, mean_s);
+      faces_for_the_mean(T.faces.size(), target_in_T, target_vertex_error, target_vertex_area,
+                         options.mean_share * target_tolerance, mean_t);
+    }
+    const std::size_t over_the_tolerance = over.size();
+    for (std::size_t f = 0; f < T.faces.size(); ++f)
+      if (mean_s[f] > 0 || mean_t[f] > 0) {
+        over.emplace_back(-std::max(mean_s[f], mean_t[f]), static_cast<int>(f));
+        target_side[f] = mean_t[f] >= mean_s[f];
+      }
+    const bool for_the_mean = over.size() > over_the_tolerance;
+    if (for_the_mean) ++report.mean_rounds;
+    if ((converged && !for_the_mean) || report.rounds >= kMaxRounds) break;
     if (T.vertices() >= max_vertices) {
       report.capped = true;
       break;
@@ -498,13 +574,13 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     };
     std::size_t done = 0;
     for (const auto& [ratio, f] : over) {
-      if (T.vertices() >= max_vertices) break;
+      if (T.vertices() >= (for_the_mean ? mean_vertex_cap : max_vertices)) break;
       if (++done % 1024 == 0) check();
       if (touched[f]) continue;  // changed by a split before in this round: measured again next round
       const bool on_target_side = target_side[f];
       const std::vector<Vec3>& E = on_target_side ? T.b : T.a;
       const Face face = T.faces[f];
-      if (options.insert_worst_points && report.rounds <= kInsertionRounds &&
+      if (options.insert_worst_points && (report.rounds <= kInsertionRounds || for_the_mean) &&
           insert_at_worst_point(T, edges, f, on_target_side ? wt[f] : ws[f], touch_edge, touched, added)) {
         ++report.point_insertions;
         continue;

@@ -83,6 +83,13 @@ struct RefineOptions {
   std::vector<char> fixed;  // vertices that never move: the landmarks
   // At the end, flip the edges of faces that face against an input where fewer then do (edge_flips.h).
   bool flip_faces_against = true;
+  // Then, while the shapes' mean distance from their inputs is over this share of the tolerance, the
+  // faces holding most of it are split, up to 0.95 times both inputs' vertex count together. Issue 11
+  // asks for a mean of 0.02 % of the diagonal beside the 0.25 % bound. The estimate, at the inputs'
+  // vertices along the maps, runs about 2.6 times the dense measure (closest points, both ways), so
+  // 0.16 of 0.25 % lands near 0.015 %; on the 11 example sets 16 of 22 ends come within 0.02 % (the
+  // others stopped by the vertex bound) at 1.8 times the vertices and 1.2 times the time.
+  double mean_share = 0.16;
 };
 
 // Refines T until every face is within its tolerance of both inputs by the bound above (in each

@@ -9,22 +9,69 @@
 namespace meshmorph::correspond {
 
 EdgeFaces::EdgeFaces(const std::vector<Face>& faces) {
-  faces_.reserve(3 * faces.size() / 2 + 1);
+  std::size_t capacity = 16;
+  while (capacity < 3 * faces.size() + 2) capacity *= 2;  // a closed mesh has 3/2 edges a face: at most half full
+  slots_.resize(capacity);
   for (std::size_t f = 0; f < faces.size(); ++f)
     for (int k = 0; k < 3; ++k) set(faces[f][k], faces[f][(k + 1) % 3], -1, static_cast<int>(f));
 }
 
+std::size_t EdgeFaces::home(long long key) const {
+  // Fibonacci hashing: the edge keys of neighbouring vertices differ in few bits.
+  return static_cast<std::size_t>((static_cast<unsigned long long>(key) * 0x9E3779B97F4A7C15ULL) >> 20) &
+         (slots_.size() - 1);
+}
+
+std::size_t EdgeFaces::find(long long key) const {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t s = home(key);
+  while (slots_[s].key != key && slots_[s].key != -1) s = (s + 1) & mask;
+  return s;
+}
+
 std::array<int, 2> EdgeFaces::of(int u, int v) const {
-  const auto it = faces_.find(detail::edge_key(u, v));
-  return it == faces_.end() ? std::array<int, 2>{-1, -1} : it->second;
+  const Slot& slot = slots_[find(detail::edge_key(u, v))];
+  return slot.key == -1 ? std::array<int, 2>{-1, -1} : slot.faces;
+}
+
+void EdgeFaces::grow() {
+  std::vector<Slot> old(2 * slots_.size());
+  old.swap(slots_);
+  for (const Slot& slot : old)
+    if (slot.key != -1) slots_[find(slot.key)] = slot;
+}
+
+void EdgeFaces::erase_at(std::size_t slot) {
+  // Backward shift: the entries after it in its run move up where their probe would reach them.
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t hole = slot;
+  for (std::size_t next = (hole + 1) & mask; slots_[next].key != -1; next = (next + 1) & mask) {
+    const std::size_t want = home(slots_[next].key);
+    const bool stays = hole <= next ? (hole < want && want <= next) : (hole < want || want <= next);
+    if (stays) continue;
+    slots_[hole] = slots_[next];
+    hole = next;
+  }
+  slots_[hole] = Slot{};
+  --used_;
 }
 
 void EdgeFaces::set(int u, int v, int old_face, int new_face) {
-  auto [it, inserted] = faces_.try_emplace(detail::edge_key(u, v), std::array<int, 2>{-1, -1});
-  auto& pair = it->second;
+  const long long key = detail::edge_key(u, v);
+  std::size_t s = find(key);
+  if (slots_[s].key == -1) {
+    if (2 * (used_ + 1) > slots_.size()) {
+      grow();
+      s = find(key);
+    }
+    slots_[s].key = key;
+    slots_[s].faces = {-1, -1};
+    ++used_;
+  }
+  auto& pair = slots_[s].faces;
   if (pair[0] == old_face) pair[0] = new_face;
   else if (pair[1] == old_face) pair[1] = new_face;
-  if (pair[0] == -1 && pair[1] == -1) faces_.erase(it);
+  if (pair[0] == -1 && pair[1] == -1) erase_at(s);
 }
 
 Vec3 domain_midpoint(bool sphere, bool rim_edge, const Vec3& p, const Vec3& q) {

@@ -4,7 +4,7 @@
 // points where both embeddings stay positive.
 
 #include <array>
-#include <unordered_map>
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -26,7 +26,9 @@ struct CommonMesh {
   int vertices() const { return static_cast<int>(a.size()); }
 };
 
-// The faces on each side of every edge of T (-1 where there is none: the disk's rim).
+// The faces on each side of every edge of T (-1 where there is none: the disk's rim). An open-addressing
+// table (linear probing, at most half full): it is built once per refinement round and asked on every
+// split, flip and collapse, where a node-based map spent most of its time allocating.
 class EdgeFaces {
  public:
   explicit EdgeFaces(const std::vector<Face>& faces);
@@ -34,7 +36,16 @@ class EdgeFaces {
   void set(int u, int v, int old_face, int new_face);  // old_face -1: add new_face
 
  private:
-  std::unordered_map<long long, std::array<int, 2>> faces_;
+  struct Slot {
+    long long key = -1;  // -1: empty
+    std::array<int, 2> faces{-1, -1};
+  };
+  std::size_t home(long long key) const;
+  std::size_t find(long long key) const;  // the key's slot, or the empty slot where it would go
+  void grow();
+  void erase_at(std::size_t slot);
+  std::vector<Slot> slots_;
+  std::size_t used_ = 0;
 };
 
 // The point half way along the edge (p, q) in a domain: the chord's midpoint, projected back onto the

@@ -119,6 +119,7 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"refused_splits", a.refused_splits},
             {"point_insertions", a.point_insertions},
             {"edge_collapses", a.edge_collapses},
+            {"mean_rounds", a.mean_rounds},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
             {"faces_over", a.faces_over},

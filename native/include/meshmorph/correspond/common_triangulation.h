@@ -34,6 +34,7 @@ struct ApproximationReport {
   int edge_flips = 0;
   int refused_splits = 0;                // midpoint splits that rounding would have folded, not made
   int edge_collapses = 0;                // vertices both shapes could do without (collapse_edges.h)
+  int mean_rounds = 0;                   // rounds of splits for the mean distance, after the tolerance held
   double max_error_percent = 0;          // the bound after refining on the target, % of its bounding-box diagonal
   double source_max_error = 0;           // the same on the source, % of its diagonal
   std::size_t faces_over = 0;            // faces still over the tolerance (when the vertex cap stopped it)
