@@ -164,6 +164,40 @@ TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTol
   }
 }
 
+TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
+  // Camel -> dino (examples/pairs): most faces facing against at the end are caps on a surface (three
+  // corners nearly on a line), and a collapse of one of their corners takes many away.
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh camel = read_mesh(data + "/camel.off").mesh, dino = read_mesh(data + "/dino.off").mesh;
+  const std::vector<FeaturePair> pairs = read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs/camel_dino.json");
+  MorphOptions options;
+  options.method = MorphMethod::kCommon;
+  options.common.collapse_faces_against = false;
+  const MorphResult without = morph(camel.V, camel.F, dino.V, dino.F, pairs, options);
+  options.common.collapse_faces_against = true;
+  const MorphResult with = morph(camel.V, camel.F, dino.V, dino.F, pairs, options);
+  expect_certified(with);
+  const ApproximationReport &a = with.report.correspondence->approximation,
+                            &b = without.report.correspondence->approximation;
+  EXPECT_EQ(b.against_collapses, 0);
+  EXPECT_GT(a.against_collapses, 0);
+  EXPECT_LE(a.source_max_error, 0.25);
+  EXPECT_LE(a.max_error_percent, 0.25);
+  std::size_t dense_with = 0, dense_without = 0;
+  for (const bool at_source : {true, false}) {
+    const auto fidelity = [&](const MorphResult& r) {
+      return at_source ? measure_fidelity(r.source, r.F, camel.V, camel.F) : measure_fidelity(r.target, r.F, dino.V, dino.F);
+    };
+    const Fidelity f = fidelity(with), g = fidelity(without);
+    EXPECT_LE(f.hausdorff_percent, 0.26) << at_source;
+    dense_with += f.facing_against;
+    dense_without += g.facing_against;
+  }
+  std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the collapses, "
+            << dense_with << " with them\n";
+  EXPECT_LT(static_cast<double>(dense_with), 0.8 * static_cast<double>(dense_without));  // 321 -> 219 on 2026-12-17
+}
+
 // A twist about the mesh's longest box axis (up to 20 degrees at its ends) and a bend across it (10 %
 // of the half length at the ends): nearly an isometry, with an exact inverse (the axis coordinate stays).
 struct TwistAndBend {

@@ -253,6 +253,15 @@ void faces_for_the_mean(std::size_t faces, const std::vector<int>& in_T, const s
   }
 }
 
+// Per vertex of T: whether it is a corner of a face marked in `against`.
+std::vector<char> corners_of(const CommonMesh& T, const std::vector<char>& against) {
+  std::vector<char> corner(static_cast<std::size_t>(T.vertices()), 0);
+  for (std::size_t f = 0; f < T.faces.size(); ++f)
+    if (against[f])
+      for (const int v : T.faces[f]) corner[static_cast<std::size_t>(v)] = 1;
+  return corner;
+}
+
 }  // namespace
 
 double lifted_area(const std::vector<Face>& faces, const Lifting& l) {
@@ -411,6 +420,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // Sweeps of one collapse pass: each tries only the vertices the one before changed or held back.
   constexpr int kCollapseSweeps = 12;
   constexpr double kExact = 1e-9, kKeptArea = 0.995;
+  constexpr int kAgainstSweeps = 4;
+  constexpr std::size_t kAllNeighbours = std::numeric_limits<std::size_t>::max();
   std::vector<char> fixed = options.fixed;
   bool converged = false;  // the loop ended with T measured and every face within both tolerances
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
@@ -615,6 +626,51 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       facing_only_rounds = kFacingOnlyRounds;
     }
   }
+  // Faces facing against an input, most of them caps (three corners nearly on a line on that surface,
+  // the normal all rounding), lose a corner where a collapse into any of its neighbours keeps all that
+  // the collapses keep (a fold's corner seldom merges well into its nearest two); the faces that
+  // changed are measured again for the report's bound.
+  const auto collapse_against = [&] {
+    std::vector<char> changed(T.faces.size(), 0);
+    // As the last round measured them; after each sweep only the faces that changed are measured again.
+    std::vector<char> against(T.faces.size(), 0);
+    for (std::size_t f = 0; f < T.faces.size(); ++f) against[f] = against_s[f] || against_t[f];
+    for (int sweep = 0; sweep < kAgainstSweeps; ++sweep) {
+      check();
+      const std::vector<char> corners = corners_of(T, against);
+      if (std::find(corners.begin(), corners.end(), 1) == corners.end()) break;
+      AreaBudget budget{std::max(0.0, lifted_area(T.faces, on_source) - kKeptArea * surface_area(source)),
+                        std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * surface_area(target))};
+      const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
+                                         {T.b, target, on_target, target_in_T, target_tolerance}, fixed, corners,
+                                         budget, keep_going, kAllNeighbours);
+      if (c.count == 0) break;
+      report.edge_collapses += c.count;
+      report.against_collapses += c.count;
+      for (int& v : renumbered) v = v >= 0 ? c.vertex_map[static_cast<std::size_t>(v)] : -1;
+      std::vector<char> moved(c.changed), still(c.changed.size(), 0);
+      for (std::size_t f = 0; f < c.face_map.size(); ++f)
+        if (c.face_map[f] >= 0) {
+          moved[static_cast<std::size_t>(c.face_map[f])] |= changed[f];
+          still[static_cast<std::size_t>(c.face_map[f])] = against[f];
+        }
+      changed.swap(moved);
+      for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
+        if (c.changed[f])
+          still[f] = faces_against(T, T.a, source, on_source, T.faces[f]) || faces_against(T, T.b, target, on_target, T.faces[f]);
+      });
+      against.swap(still);
+    }
+    if (std::find(changed.begin(), changed.end(), 1) == changed.end()) return;
+    report.sampled_edges += face_errors(T, T.a, source, on_source, changed, source_in_T, source_vertex_error, ws, keep_going);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, changed, target_in_T, target_vertex_error, wt, keep_going);
+    for (std::size_t f = 0; f < T.faces.size(); ++f)
+      if (changed[f]) {
+        report.source_max_error = std::max(report.source_max_error, ws[f].error);
+        report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
+      }
+  };
+  if (converged && options.collapse_against) collapse_against();
   if (converged && options.flip_faces_against) {
     double largest[2] = {report.source_max_error, report.max_error_percent};
     std::size_t against[2] = {0, 0};

@@ -34,7 +34,7 @@ struct Collapse {
 
 Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
                          std::vector<char>& fixed, const std::vector<char>& candidates, AreaBudget& area_budget,
-                         const KeepGoing& keep_going) {
+                         const KeepGoing& keep_going, std::size_t neighbours_tried) {
   Collapses result;
   const int n = T.vertices();
   const std::size_t m = T.faces.size();
@@ -83,7 +83,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     };
     int old_against = -1;
     const std::vector<int> inside_s = inside_of(stars[vi], held_s), inside_t = inside_of(stars[vi], held_t);
-    for (std::size_t k = 0; k < std::min<std::size_t>(order.size(), 2); ++k) {
+    for (std::size_t k = 0; k < std::min(order.size(), neighbours_tried); ++k) {
       const int u = order[k].second;
       // The link condition: u and v share exactly the two neighbours across their edge.
       const std::vector<int>& ring_u = rings[static_cast<std::size_t>(u)];

@@ -27,7 +27,7 @@ struct AreaBudget {
 };
 
 // One sweep: each vertex v marked in `candidates` (all where it is empty) and not in `fixed` (landmarks; on the disk also the rim) is merged into
-// the neighbour u nearest on the lifted surfaces where the edge passes the link condition, the faces
+// the neighbour u nearest on the lifted surfaces (of the `neighbours_tried` nearest) where the edge passes the link condition, the faces
 // that take v's place are positive in both domains (exact test), within both tolerances
 // (patch_error), no worse shaped than v's faces or a sliver of 5 degrees, and turn no more faces
 // against an input than v's did, and lose no more area than the budget has left (those that lose least
@@ -36,6 +36,6 @@ struct AreaBudget {
 // both liftings and both in_T are renumbered; `fixed` too.
 Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
                          std::vector<char>& fixed, const std::vector<char>& candidates, AreaBudget& area_budget,
-                         const KeepGoing& keep_going = {});
+                         const KeepGoing& keep_going = {}, std::size_t neighbours_tried = 2);
 
 }  // namespace meshmorph::correspond

@@ -119,6 +119,7 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"refused_splits", a.refused_splits},
             {"point_insertions", a.point_insertions},
             {"edge_collapses", a.edge_collapses},
+            {"against_collapses", a.against_collapses},
             {"mean_rounds", a.mean_rounds},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
@@ -147,6 +148,8 @@ correspond::RefineOptions refine_options(const CommonTriangulationOptions& optio
   r.insert_worst_points = options.insert_worst_points;
   r.flips = options.flips;
   r.flip_faces_against = options.flip_faces_against;
+  r.collapse_against = options.collapse_faces_against;
+  r.mean_share = options.mean_share;
   r.fixed.assign(static_cast<std::size_t>(vertices), 0);
   for (const Landmark& l : landmarks) r.fixed[static_cast<std::size_t>(l.vertex)] = 1;
   return r;

@@ -34,6 +34,7 @@ struct ApproximationReport {
   int edge_flips = 0;
   int refused_splits = 0;                // midpoint splits that rounding would have folded, not made
   int edge_collapses = 0;                // vertices both shapes could do without (collapse_edges.h)
+  int against_collapses = 0;             // of those, corners of faces facing against, at the end
   int mean_rounds = 0;                   // rounds of splits for the mean distance, after the tolerance held
   double max_error_percent = 0;          // the bound after refining on the target, % of its bounding-box diagonal
   double source_max_error = 0;           // the same on the source, % of its diagonal
@@ -71,6 +72,12 @@ struct CommonTriangulationOptions {
   // Once within the tolerance, flip edges of faces that face against an input where fewer then do
   // (false: to compare).
   bool flip_faces_against = true;
+  // Before those flips, collapse corners of faces that face against an input where every collapse
+  // rule holds (false: to compare).
+  bool collapse_faces_against = true;
+  // After the collapses, split the faces holding most of the shapes' mean distance from their inputs
+  // until its estimate is this share of the tolerance (0: none; see RefineOptions::mean_share).
+  double mean_share = 0.16;
   // Called inside the long loops; returning false cancels (CancelledError).
   std::function<bool()> keep_going;
 };
