@@ -421,7 +421,10 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   constexpr int kCollapseSweeps = 12;
   constexpr double kExact = 1e-9, kKeptArea = 0.995;
   constexpr int kAgainstSweeps = 4;
-  constexpr std::size_t kAllNeighbours = std::numeric_limits<std::size_t>::max();
+  // Any neighbour, and new faces down to 0.3 of the usual shape rule: the faces taken apart are slivers
+  // themselves (on the 11 example sets, faces against 681 with the usual rule, 453 with this, 433 with
+  // 0.1, and no more faces under 1 or 5 degrees).
+  const CollapseReach kAgainstReach{std::numeric_limits<std::size_t>::max(), 0.3};
   std::vector<char> fixed = options.fixed;
   bool converged = false;  // the loop ended with T measured and every face within both tolerances
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
@@ -627,9 +630,9 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     }
   }
   // Faces facing against an input, most of them caps (three corners nearly on a line on that surface,
-  // the normal all rounding), lose a corner where a collapse into any of its neighbours keeps all that
-  // the collapses keep (a fold's corner seldom merges well into its nearest two); the faces that
-  // changed are measured again for the report's bound.
+  // the normal all rounding), lose a corner where a collapse into any of its neighbours keeps what the
+  // collapses keep, the shape rule relaxed (kAgainstReach); the faces that changed are measured again
+  // for the report's bound.
   const auto collapse_against = [&] {
     std::vector<char> changed(T.faces.size(), 0);
     // As the last round measured them; after each sweep only the faces that changed are measured again.
@@ -643,7 +646,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
                         std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * surface_area(target))};
       const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
                                          {T.b, target, on_target, target_in_T, target_tolerance}, fixed, corners,
-                                         budget, keep_going, kAllNeighbours);
+                                         budget, keep_going, kAgainstReach);
       if (c.count == 0) break;
       report.edge_collapses += c.count;
       report.against_collapses += c.count;

@@ -34,7 +34,7 @@ struct Collapse {
 
 Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const ApproximatedSide& target,
                          std::vector<char>& fixed, const std::vector<char>& candidates, AreaBudget& area_budget,
-                         const KeepGoing& keep_going, std::size_t neighbours_tried) {
+                         const KeepGoing& keep_going, const CollapseReach& reach) {
   Collapses result;
   const int n = T.vertices();
   const std::size_t m = T.faces.size();
@@ -83,7 +83,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     };
     int old_against = -1;
     const std::vector<int> inside_s = inside_of(stars[vi], held_s), inside_t = inside_of(stars[vi], held_t);
-    for (std::size_t k = 0; k < std::min(order.size(), neighbours_tried); ++k) {
+    for (std::size_t k = 0; k < std::min(order.size(), reach.neighbours); ++k) {
       const int u = order[k].second;
       // The link condition: u and v share exactly the two neighbours across their edge.
       const std::vector<int>& ring_u = rings[static_cast<std::size_t>(u)];
@@ -103,7 +103,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
         positive = positive && detail::positive(T.sphere, T.a[f[0]], T.a[f[1]], T.a[f[2]]) &&
                    detail::positive(T.sphere, T.b[f[0]], T.b[f[1]], T.b[f[2]]);
       if (!positive) continue;
-      if (quality(faces, source.lifted, target.lifted) < std::min(old_quality, kSliverSine)) continue;
+      if (quality(faces, source.lifted, target.lifted) < reach.shape_share * std::min(old_quality, kSliverSine)) continue;
       if (old_against < 0) old_against = against(old_faces);
       if (against(faces) > old_against) continue;
       std::vector<std::pair<int, int>> new_edges;
