@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <atomic>
 #include <iterator>
 
 #include "detail/orientation.h"
@@ -60,6 +61,20 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
   };
   const auto movable = [&](int v) { return !fixed[v] && (T.sphere || !T.rim[v]); };
 
+  // Each face of T against how many inputs (-1: not measured yet), measured once however many stars
+  // it is in; faces_against is most of a sweep's time.
+  std::vector<std::atomic<signed char>> against_now(m);
+  for (auto& a : against_now) a.store(-1, std::memory_order_relaxed);
+  const auto against_of = [&](int f) {
+    signed char a = against_now[static_cast<std::size_t>(f)].load(std::memory_order_relaxed);
+    if (a < 0) {
+      const Face& face = T.faces[static_cast<std::size_t>(f)];
+      a = static_cast<signed char>(faces_against(T, T.a, source.input, source.lifted, face) +
+                                   faces_against(T, T.b, target.input, target.lifted, face));
+      against_now[static_cast<std::size_t>(f)].store(a, std::memory_order_relaxed);
+    }
+    return static_cast<int>(a);
+  };
   std::vector<Collapse> found(static_cast<std::size_t>(n));
   for_each_until_cancelled(static_cast<std::size_t>(n), keep_going, [&](std::size_t vi) {
     const int v = static_cast<int>(vi);
@@ -104,7 +119,10 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
                    detail::positive(T.sphere, T.b[f[0]], T.b[f[1]], T.b[f[2]]);
       if (!positive) continue;
       if (quality(faces, source.lifted, target.lifted) < reach.shape_share * std::min(old_quality, kSliverSine)) continue;
-      if (old_against < 0) old_against = against(old_faces);
+      if (old_against < 0) {
+        old_against = 0;
+        for (const int f : stars[vi]) old_against += against_of(f);
+      }
       if (against(faces) > old_against) continue;
       std::vector<std::pair<int, int>> new_edges;
       for (const int x : ring)
