@@ -5,10 +5,13 @@
 // angle figures, plus the self-intersecting face pairs of both meshes, and the seconds each part took.
 // Exit status 0, 2 for wrong usage, 3 for a file that cannot be read or a mesh that cannot be measured.
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -76,6 +79,28 @@ Arguments parse(int argc, char** argv) {
   return a;
 }
 
+// The metamesh's crossing pairs that lie (by the midpoint of their faces' centroids) within 1 % of the
+// input's diagonal of a face of the input's own crossings: where the input passes through itself, an
+// approximation of it does too, with its own count of pairs.
+std::size_t pairs_near_the_inputs_own(const meshmorph::TriangleMesh& metamesh, const std::vector<std::pair<int, int>>& pairs,
+                                      const meshmorph::TriangleMesh& input, const std::vector<std::pair<int, int>>& own) {
+  const auto centroid = [](const meshmorph::TriangleMesh& m, int f) {
+    return Eigen::Vector3d((m.V.row(m.F(f, 0)) + m.V.row(m.F(f, 1)) + m.V.row(m.F(f, 2))).transpose() / 3.0);
+  };
+  const double near = 0.01 * (input.V.colwise().maxCoeff() - input.V.colwise().minCoeff()).norm();
+  std::vector<Eigen::Vector3d> crossing;
+  for (const auto& [f, g] : own) {
+    crossing.push_back(centroid(input, f));
+    crossing.push_back(centroid(input, g));
+  }
+  std::size_t count = 0;
+  for (const auto& [f, g] : pairs) {
+    const Eigen::Vector3d x = 0.5 * (centroid(metamesh, f) + centroid(metamesh, g));
+    count += std::any_of(crossing.begin(), crossing.end(), [&](const Eigen::Vector3d& y) { return (x - y).norm() <= near; });
+  }
+  return count;
+}
+
 void print_for_a_person(const Arguments& a, const nlohmann::json& j) {
   const nlohmann::json& f = j["fidelity"];
   std::printf("metamesh %s (%zu faces) against %s\n", a.metamesh.c_str(), f["metamesh_faces"].get<std::size_t>(),
@@ -94,8 +119,9 @@ void print_for_a_person(const Arguments& a, const nlohmann::json& j) {
   std::printf("smallest angle, faces:");
   for (const auto& bin : f["min_angle_histogram"])
     std::printf("  [%g,%g) %zu", bin["from"].get<double>(), bin["to"].get<double>(), bin["faces"].get<std::size_t>());
-  std::printf("\nself-intersecting face pairs: metamesh %zu, input %zu\n",
+  std::printf("\nself-intersecting face pairs: metamesh %zu (%zu within 1 %% of the diagonal of the input's own), input %zu\n",
               j["self_intersections"]["metamesh"].get<std::size_t>(),
+              j["self_intersections"]["metamesh_near_input_crossings"].get<std::size_t>(),
               j["self_intersections"]["input"].get<std::size_t>());
   std::printf("seconds: fidelity %.3f, self-intersections %.3f (metamesh) + %.3f (input)\n",
               j["seconds"]["fidelity"].get<double>(), j["seconds"]["self_intersections_metamesh"].get<double>(),
@@ -110,18 +136,22 @@ int main(int argc, char** argv) {
     const meshmorph::TriangleMesh metamesh = meshmorph::read_mesh(a.metamesh).mesh;
     const meshmorph::TriangleMesh input = meshmorph::read_mesh(a.input).mesh;
     meshmorph::Fidelity fidelity;
-    std::size_t crossings_metamesh = 0, crossings_input = 0;
+    std::vector<std::pair<int, int>> crossings_metamesh, crossings_input;
     using meshmorph::bench::seconds;
     const double fidelity_s =
         seconds([&] { fidelity = meshmorph::measure_fidelity(metamesh.V, metamesh.F, input.V, input.F, a.options); });
     const double metamesh_s =
-        seconds([&] { crossings_metamesh = meshmorph::count_self_intersections(metamesh.V, metamesh.F); });
-    const double input_s = seconds([&] { crossings_input = meshmorph::count_self_intersections(input.V, input.F); });
+        seconds([&] { crossings_metamesh = meshmorph::self_intersecting_pairs(metamesh.V, metamesh.F); });
+    const double input_s = seconds([&] { crossings_input = meshmorph::self_intersecting_pairs(input.V, input.F); });
+    const std::size_t near_input = pairs_near_the_inputs_own(metamesh, crossings_metamesh, input, crossings_input);
     const nlohmann::json j = {{"metamesh", a.metamesh},
                               {"input", a.input},
                               {"seed", a.options.seed},
                               {"fidelity", meshmorph::to_json(fidelity)},
-                              {"self_intersections", {{"metamesh", crossings_metamesh}, {"input", crossings_input}}},
+                              {"self_intersections",
+                               {{"metamesh", crossings_metamesh.size()},
+                                {"input", crossings_input.size()},
+                                {"metamesh_near_input_crossings", near_input}}},
                               {"seconds",
                                {{"fidelity", fidelity_s},
                                 {"self_intersections_metamesh", metamesh_s},

@@ -54,6 +54,13 @@ TEST(SelfIntersections, NeedleThroughAnIcosahedronCrossesTwoFacesThreeTimesEach)
   // Only into the solid, through face 0, not out: three pairs.
   const TriangleMesh half = test::concatenate(ico, needle(u, 2.0, 0.0, 0.1));
   EXPECT_EQ(count_self_intersections(half.V, half.F), 3u);
+  // The pairs themselves: each of the needle's three side faces with face 0 of the icosahedron.
+  const auto pairs = self_intersecting_pairs(half.V, half.F);
+  ASSERT_EQ(pairs.size(), 3u);
+  for (const auto& [f, g] : pairs) {
+    EXPECT_EQ(f, 0);
+    EXPECT_GE(g, static_cast<int>(ico.F.rows()));
+  }
 }
 
 TEST(SelfIntersections, InterpenetratingSpheresCrossTheSameInEitherOrder) {

@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <iterator>
 #include <utility>
 #include <vector>
@@ -45,14 +46,17 @@ Mesh to_surface_mesh(const VerticesRef& V, const FacesRef& F) {
 
 }  // namespace
 
-std::size_t count_self_intersections(const VerticesRef& V, const FacesRef& F) {
+std::vector<std::pair<int, int>> self_intersecting_pairs(const VerticesRef& V, const FacesRef& F) {
   const Mesh mesh = to_surface_mesh(V, F);
   std::vector<std::pair<FaceIndex, FaceIndex>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections(mesh, std::back_inserter(pairs));
   // A degenerate face comes back paired with itself; it is not a pair of faces.
-  std::size_t count = 0;
-  for (const auto& [f, g] : pairs) count += f != g;
-  return count;
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [f, g] : pairs)
+    if (f != g) out.emplace_back(std::min<int>(f.idx(), g.idx()), std::max<int>(f.idx(), g.idx()));
+  return out;
 }
+
+std::size_t count_self_intersections(const VerticesRef& V, const FacesRef& F) { return self_intersecting_pairs(V, F).size(); }
 
 }  // namespace meshmorph

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstddef>
+#include <utility>
+#include <vector>
 
 #include "meshmorph/types.h"
 
@@ -14,5 +16,8 @@ namespace meshmorph {
 // @throws InvalidMeshError when an index is out of range, a face repeats a vertex, or the faces do not
 //         form an oriented manifold (an edge with three faces, or two faces walking it the same way)
 std::size_t count_self_intersections(const VerticesRef& V, const FacesRef& F);
+
+// The same pairs, each once, as rows of F (the smaller first).
+std::vector<std::pair<int, int>> self_intersecting_pairs(const VerticesRef& V, const FacesRef& F);
 
 }  // namespace meshmorph
