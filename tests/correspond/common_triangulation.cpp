@@ -195,7 +195,7 @@ TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   }
   std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the collapses, "
             << dense_with << " with them\n";
-  EXPECT_LT(static_cast<double>(dense_with), 0.6 * static_cast<double>(dense_without));  // 321 -> 134 on 2026-12-17
+  EXPECT_LT(static_cast<double>(dense_with), 0.6 * static_cast<double>(dense_without));  // 321 -> 93 on 2026-12-17
 }
 
 // A twist about the mesh's longest box axis (up to 20 degrees at its ends) and a bend across it (10 %

@@ -420,7 +420,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // Sweeps of one collapse pass: each tries only the vertices the one before changed or held back.
   constexpr int kCollapseSweeps = 12;
   constexpr double kExact = 1e-9, kKeptArea = 0.995;
-  constexpr int kAgainstSweeps = 4;
+  constexpr int kAgainstSweeps = 16;
   // Any neighbour, and new faces down to 0.3 of the usual shape rule: the faces taken apart are slivers
   // themselves (on the 11 example sets, faces against 681 with the usual rule, 453 with this, 433 with
   // 0.1, and no more faces under 1 or 5 degrees).
