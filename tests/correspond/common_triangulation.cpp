@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "meshmorph/error.h"
@@ -132,16 +134,30 @@ TEST(CommonTriangulation, CowToTriceratopsIsWithinTheToleranceAtBothEndsDensely)
     EXPECT_LE(static_cast<double>(end->min_angle_histogram.front()), 0.02 * static_cast<double>(r.F.rows()));
 }
 
+// The common morph with one of the approximation phase's steps at the end off, then on.
+struct WithoutAndWith {
+  MorphResult without, with;
+};
+WithoutAndWith morph_without_and_with(bool CommonTriangulationOptions::*step, const TriangleMesh& source,
+                                      const TriangleMesh& target, const std::vector<FeaturePair>& pairs) {
+  MorphOptions options;
+  options.method = MorphMethod::kCommon;
+  options.common.*step = false;
+  MorphResult without = morph(source.V, source.F, target.V, target.F, pairs, options);
+  options.common.*step = true;
+  return {std::move(without), morph(source.V, source.F, target.V, target.F, pairs, options)};
+}
+
+// Both ends of a morph measured densely against their inputs: t = 0, then t = 1.
+std::array<Fidelity, 2> dense_ends(const MorphResult& r, const TriangleMesh& source, const TriangleMesh& target) {
+  return {measure_fidelity(r.source, r.F, source.V, source.F), measure_fidelity(r.target, r.F, target.V, target.F)};
+}
+
 TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
   const std::string data = MESHMORPH_DATA_DIR;
   const TriangleMesh cow = read_mesh(data + "/cow.off").mesh, tri = read_mesh(data + "/triceratops.off").mesh;
-  const std::vector<FeaturePair> pairs = test::cow_triceratops_pairs();
-  MorphOptions options;
-  options.method = MorphMethod::kCommon;
-  options.common.flip_faces_against = false;
-  const MorphResult without = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
-  options.common.flip_faces_against = true;
-  const MorphResult with = morph(cow.V, cow.F, tri.V, tri.F, pairs, options);
+  const auto [without, with] =
+      morph_without_and_with(&CommonTriangulationOptions::flip_faces_against, cow, tri, test::cow_triceratops_pairs());
   expect_certified(with);
   const ApproximationReport &a = with.report.correspondence->approximation,
                             &b = without.report.correspondence->approximation;
@@ -154,13 +170,10 @@ TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTol
   EXPECT_LE(a.source_max_error, 0.25);
   EXPECT_LE(a.max_error_percent, 0.25);
   // Measured densely as well (faces against by the closest point rather than through the map).
-  for (const bool at_source : {true, false}) {
-    const auto fidelity = [&](const MorphResult& r) {
-      return at_source ? measure_fidelity(r.source, r.F, cow.V, cow.F) : measure_fidelity(r.target, r.F, tri.V, tri.F);
-    };
-    const Fidelity f = fidelity(with), g = fidelity(without);
-    EXPECT_LE(f.hausdorff_percent, 0.26) << at_source;
-    EXPECT_LE(f.facing_against, g.facing_against) << at_source;
+  const std::array<Fidelity, 2> f = dense_ends(with, cow, tri), g = dense_ends(without, cow, tri);
+  for (int end = 0; end < 2; ++end) {
+    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
+    EXPECT_LE(f[end].facing_against, g[end].facing_against) << end;
   }
 }
 
@@ -169,13 +182,9 @@ TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   // corners nearly on a line), and a collapse of one of their corners takes many away.
   const std::string data = MESHMORPH_DATA_DIR;
   const TriangleMesh camel = read_mesh(data + "/camel.off").mesh, dino = read_mesh(data + "/dino.off").mesh;
-  const std::vector<FeaturePair> pairs = read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs/camel_dino.json");
-  MorphOptions options;
-  options.method = MorphMethod::kCommon;
-  options.common.collapse_faces_against = false;
-  const MorphResult without = morph(camel.V, camel.F, dino.V, dino.F, pairs, options);
-  options.common.collapse_faces_against = true;
-  const MorphResult with = morph(camel.V, camel.F, dino.V, dino.F, pairs, options);
+  const auto [without, with] =
+      morph_without_and_with(&CommonTriangulationOptions::collapse_faces_against, camel, dino,
+                             read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs/camel_dino.json"));
   expect_certified(with);
   const ApproximationReport &a = with.report.correspondence->approximation,
                             &b = without.report.correspondence->approximation;
@@ -183,15 +192,12 @@ TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   EXPECT_GT(a.against_collapses, 0);
   EXPECT_LE(a.source_max_error, 0.25);
   EXPECT_LE(a.max_error_percent, 0.25);
+  const std::array<Fidelity, 2> f = dense_ends(with, camel, dino), g = dense_ends(without, camel, dino);
   std::size_t dense_with = 0, dense_without = 0;
-  for (const bool at_source : {true, false}) {
-    const auto fidelity = [&](const MorphResult& r) {
-      return at_source ? measure_fidelity(r.source, r.F, camel.V, camel.F) : measure_fidelity(r.target, r.F, dino.V, dino.F);
-    };
-    const Fidelity f = fidelity(with), g = fidelity(without);
-    EXPECT_LE(f.hausdorff_percent, 0.26) << at_source;
-    dense_with += f.facing_against;
-    dense_without += g.facing_against;
+  for (int end = 0; end < 2; ++end) {
+    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
+    dense_with += f[end].facing_against;
+    dense_without += g[end].facing_against;
   }
   std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the collapses, "
             << dense_with << " with them\n";

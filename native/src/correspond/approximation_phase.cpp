@@ -425,6 +425,13 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // themselves (on the 11 example sets, faces against 681 with the usual rule, 453 with this, 433 with
   // 0.1, and no more faces under 1 or 5 degrees).
   const CollapseReach kAgainstReach{std::numeric_limits<std::size_t>::max(), 0.3};
+  // The area the collapses may still take from each shape: down to kKeptArea of its input's (the
+  // inputs' areas measured once).
+  const double source_area = surface_area(source), target_area = surface_area(target);
+  const auto area_budget = [&] {
+    return AreaBudget{std::max(0.0, lifted_area(T.faces, on_source) - kKeptArea * source_area),
+                      std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * target_area)};
+  };
   std::vector<char> fixed = options.fixed;
   bool converged = false;  // the loop ended with T measured and every face within both tolerances
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
@@ -504,8 +511,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       // The shapes keep at least kKeptArea of their inputs' area (issue 11 asks for 1 %; the rounds after
       // the collapses move it a little either way).
       // Where they are short of it already, collapses may not make that worse.
-      AreaBudget budget{std::max(0.0, lifted_area(T.faces, on_source) - kKeptArea * surface_area(source)),
-                        std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * surface_area(target))};
+      AreaBudget budget = area_budget();
       for (int sweep = 0; sweep < kCollapseSweeps; ++sweep) {
         const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
                                            {T.b, target, on_target, target_in_T, target_tolerance}, fixed,
@@ -642,8 +648,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       check();
       const std::vector<char> corners = corners_of(T, against);
       if (std::find(corners.begin(), corners.end(), 1) == corners.end()) break;
-      AreaBudget budget{std::max(0.0, lifted_area(T.faces, on_source) - kKeptArea * surface_area(source)),
-                        std::max(0.0, lifted_area(T.faces, on_target) - kKeptArea * surface_area(target))};
+      AreaBudget budget = area_budget();
       const Collapses c = collapse_edges(T, {T.a, source, on_source, source_in_T, source_tolerance},
                                          {T.b, target, on_target, target_in_T, target_tolerance}, fixed, corners,
                                          budget, keep_going, kAgainstReach);
