@@ -442,14 +442,17 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     lift(T, T.a, source, on_source, keep_going);
     lift(T, T.b, target, on_target, keep_going);
     check();
+    // T's edges, kept by the flips and the splits of this round (the collapses renumber T: a round
+    // that collapses starts the next one).
+    EdgeFaces edges(T.faces);
     if (options.flips) {
       std::vector<char> changed(T.faces.size(), 1);
       for (std::size_t f = 0; f < before.size(); ++f) changed[f] = before[f] != T.faces[f];
       report.edge_flips += flip_toward_surfaces(T, source, target, on_source, on_target, source_tolerance,
-                                                target_tolerance, changed, keep_going);
+                                                target_tolerance, edges, changed, keep_going);
     }
     check();
-    report.edge_flips += flip_degenerate_faces(T, on_source, on_target);
+    report.edge_flips += flip_degenerate_faces(T, edges, on_source, on_target);
     check();
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
@@ -580,7 +583,6 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     std::sort(over.begin(), over.end());
     const bool any_over = !over.empty();
     for (const int f : facing) over.emplace_back(0.0, f);  // after every face over the tolerance
-    EdgeFaces edges(T.faces);
     check();
     std::vector<char> touched(T.faces.size(), 0);
     const int vertices_before = T.vertices();

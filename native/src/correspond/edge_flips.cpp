@@ -49,10 +49,9 @@ double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source,
 
 int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
                          const Lifting& on_target, double source_tolerance, double target_tolerance,
-                         const std::vector<char>& near, const KeepGoing& keep_going) {
+                         EdgeFaces& edges, const std::vector<char>& near, const KeepGoing& keep_going) {
   constexpr double kWorthFlipping = 0.1, kBetterBy = 0.7, kSmallestAngle = 5 * M_PI / 180,
                    kSmallestSurfaceAngle = 1 * M_PI / 180;
-  EdgeFaces edges(T.faces);
   check_cancel(keep_going);
   std::vector<long long> keys;
   for (std::size_t f = 0; f < T.faces.size(); ++f)
@@ -184,7 +183,7 @@ int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const Appr
   return flips;
 }
 
-int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target) {
+int flip_degenerate_faces(CommonMesh& T, EdgeFaces& edges, const Lifting& on_source, const Lifting& on_target) {
   // Flat by the library's rule for a zero-area face (validate_mesh), with a margin: twice the area
   // below 1e-9 of the longest edge squared.
   constexpr double kFlat = 1e-9;
@@ -195,7 +194,6 @@ int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting
   };
   const auto flat = [&](const Face& f) { return flat_on(on_source.x, f) || flat_on(on_target.x, f); };
   int flips = 0;
-  EdgeFaces edges(T.faces);
   for (std::size_t f = 0; f < T.faces.size(); ++f) {
     if (!flat(T.faces[f])) continue;
     // Its edges longest first, by the larger of the two surfaces' lengths.

@@ -20,15 +20,17 @@ double edge_deviation(const CommonMesh& T, int u, int v, const InputMap& source,
 // One sweep over the interior edges of the faces marked in `near` (every face where it is empty):
 // each edge whose deviation is above a tenth of the tolerance is flipped where the other diagonal
 // strays less than 0.7 of it and the flip keeps both embeddings positive. An edge beside a face
-// flipped earlier in the sweep waits for the next one. Returns the number of flips.
+// flipped earlier in the sweep waits for the next one. `edges` holds T's edges and is kept so. Returns
+// the number of flips.
 int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& target, const Lifting& on_source,
                          const Lifting& on_target, double source_tolerance, double target_tolerance,
-                         const std::vector<char>& near, const KeepGoing& keep_going = {});
+                         EdgeFaces& edges, const std::vector<char>& near, const KeepGoing& keep_going = {});
 
 // Faces of no area on a lifted surface (three corners lifted onto one line: where T's vertices sit on a
 // straight crease of an input, or two on one input point) have their longest edge flipped, where both
-// embeddings allow and the two new faces have area on both surfaces. Returns the number of flips.
-int flip_degenerate_faces(CommonMesh& T, const Lifting& on_source, const Lifting& on_target);
+// embeddings allow and the two new faces have area on both surfaces; `edges` as above. Returns the
+// number of flips.
+int flip_degenerate_faces(CommonMesh& T, EdgeFaces& edges, const Lifting& on_source, const Lifting& on_target);
 
 // At the end, faces that face against an input: a thin face can lie within the tolerance of the surface
 // and still be folded over on it, its normal decided by its tiny height. Each has its edges flipped

@@ -11,7 +11,7 @@
 namespace meshmorph::detail {
 
 // Below this many iterations a loop runs on the calling thread: starting a thread costs more.
-constexpr std::size_t kParallelMinimum = 4096;
+constexpr std::size_t kParallelMinimum = 512;
 
 // Runs block(begin, end) on contiguous blocks that cover [0, n), one block per core.
 template <typename Block>
