@@ -80,6 +80,29 @@ TEST(LocatePoints, WalkFromAHintFindsAFaceHoldingThePoint) {
   }
 }
 
+// A point at a vertex lies outside every face around it by rounding; the walk from a face next to it
+// ends in a face with that vertex as a corner, the point at that corner.
+TEST(LocatePoints, AWalkToAVertexEndsInAFaceAtIt) {
+  const TriangleMesh cow = test::load_real_mesh("cow");
+  const SphereMap map = map_to_sphere(cow.V, cow.F);
+  const PointLocator locator(map.S, cow.F, WarpDomain::kSphere);
+  std::vector<int> beside(static_cast<std::size_t>(cow.V.rows()), -1);  // a face at each vertex
+  for (Eigen::Index f = 0; f < cow.F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) beside[static_cast<std::size_t>(cow.F(f, k))] = static_cast<int>(f);
+  int far_from_the_corner = 0;
+  for (Eigen::Index v = 0; v < cow.V.rows(); ++v) {
+    const Eigen::Vector3d q = map.S.row(v).transpose();
+    const SurfacePoint p = locator.locate(q, beside[static_cast<std::size_t>(v)]);
+    ASSERT_GE(p.face, 0);
+    int corner = -1;
+    for (int k = 0; k < 3; ++k)
+      if (cow.F(p.face, k) == v) corner = k;
+    ASSERT_GE(corner, 0) << "vertex " << v << " located in face " << p.face << ", which it is no corner of";
+    far_from_the_corner += p.bary[corner] < 1 - 1e-8;  // rounding, relative to a small face's size
+  }
+  EXPECT_EQ(far_from_the_corner, 0);
+}
+
 TEST(LocatePoints, PointsInADiskMap) {
   const TriangleMesh grid = test::disk_grid(10);
   const DiskMap map = map_to_disk(grid.V, grid.F);

@@ -96,15 +96,27 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
 }
 
 // Visibility walk: from face `from`, across the edge that q lies beyond (the corner opposite it has
-// the most negative coordinate), until a face holds q. It gives up, leaving the answer to the grid,
-// at the rim, on the far side of the sphere (where ray coordinates mislead) or after many faces.
+// the most negative coordinate), until a face holds q. Where it stops short (at the rim, on the far
+// side of the sphere, where ray coordinates mislead, or after many faces) the face it passed that q
+// lies least outside is the answer, as the grid's would be, when q lies within kClose of it: a point
+// at a vertex (T has vertices at input vertices) lies outside every face around it by rounding
+// (2e-11) and sent the walk round that vertex, then to a grid built for it alone (cow -> triceratops
+// built 11 grids of T so, man -> armadillo 22; now none and 3). Otherwise the grid answers.
 bool PointLocator::walk(const Vec3& q, int from, SurfacePoint& found) const {
   constexpr int kMaxSteps = 64;
-  constexpr double kOnEdge = -1e-12;  // a point on a shared edge is taken by either face
+  // A point on a shared edge is taken by either face; within kClose of a face passed, by that face.
+  constexpr double kOnEdge = -1e-12, kClose = -1e-9;
+  SurfacePoint closest;
+  double least_outside = -std::numeric_limits<double>::infinity();
+  const auto closest_if_close = [&] {
+    if (least_outside < kClose) return false;
+    found = closest;
+    return true;
+  };
   int f = from;
   for (int step = 0; step < kMaxSteps && f >= 0; ++step) {
     const Vec3 a = S_.row(F_(f, 0)), b = S_.row(F_(f, 1)), c = S_.row(F_(f, 2));
-    if (domain_ == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return false;
+    if (domain_ == WarpDomain::kSphere && (a + b + c).dot(q) <= 0) return closest_if_close();
     const Vec3 w = barycentric(a, b, c, q, domain_);
     int k = 0;
     const double least = w.minCoeff(&k);
@@ -112,9 +124,13 @@ bool PointLocator::walk(const Vec3& q, int from, SurfacePoint& found) const {
       found = {f, w.cwiseMax(0.0) / w.cwiseMax(0.0).sum()};
       return true;
     }
+    if (least > least_outside) {
+      least_outside = least;
+      closest = {f, w.cwiseMax(0.0) / w.cwiseMax(0.0).sum()};
+    }
     f = across_[static_cast<std::size_t>(3 * f + (k + 1) % 3)];  // the edge opposite corner k
   }
-  return false;
+  return closest_if_close();
 }
 
 SurfacePoint PointLocator::locate(const Vec3& q, int hint) const {
