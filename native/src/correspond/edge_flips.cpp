@@ -76,8 +76,11 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
     if (smallest_angle({&on_source.x, &on_target.x}, new_faces) <
         std::min(kSmallestSurfaceAngle, smallest_angle({&on_source.x, &on_target.x}, old_faces)))
       return;
+    const double other =
+        edge_deviation(T, q.w, q.z, source, target, on_source, on_target, source_tolerance, target_tolerance);
+    if (!(other < kBetterBy * now)) return;
     // Nor does it turn a face against its input (a thin face can lie within the tolerance of the
-    // surface and still be folded over on it).
+    // surface and still be folded over on it). Asked last: it costs the most.
     const auto against = [&](const std::vector<Face>& faces) {
       int n = 0;
       for (const Face& f : faces)
@@ -85,9 +88,7 @@ int flip_toward_surfaces(CommonMesh& T, const InputMap& source, const InputMap& 
       return n;
     };
     if (against(new_faces) > against(old_faces)) return;
-    const double other =
-        edge_deviation(T, q.w, q.z, source, target, on_source, on_target, source_tolerance, target_tolerance);
-    if (other < kBetterBy * now) candidates[e] = {u, v, now - other};
+    candidates[e] = {u, v, now - other};
   });
   candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.u < 0; }),
                    candidates.end());
