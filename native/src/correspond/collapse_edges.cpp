@@ -119,11 +119,6 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
                    detail::positive(T.sphere, T.b[f[0]], T.b[f[1]], T.b[f[2]]);
       if (!positive) continue;
       if (quality(faces, source.lifted, target.lifted) < reach.shape_share * std::min(old_quality, kSliverSine)) continue;
-      if (old_against < 0) {
-        old_against = 0;
-        for (const int f : stars[vi]) old_against += against_of(f);
-      }
-      if (against(faces) > old_against) continue;
       std::vector<std::pair<int, int>> new_edges;
       for (const int x : ring)
         if (x != u && !std::binary_search(ring_u.begin(), ring_u.end(), x)) new_edges.emplace_back(u, x);
@@ -135,6 +130,12 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       if (patch_error(T.sphere, T.b, target.input, target.lifted, faces, inside_t, new_edges, c.landed_t) >
           target.tolerance)
         continue;
+      // Asked last: on cow it costs three times the error bound a try and refuses a twelfth as many.
+      if (old_against < 0) {
+        old_against = 0;
+        for (const int f : stars[vi]) old_against += against_of(f);
+      }
+      if (against(faces) > old_against) continue;
       found[vi] = std::move(c);
       return;
     }
