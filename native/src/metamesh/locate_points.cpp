@@ -78,18 +78,20 @@ PointLocator::PointLocator(const VerticesRef& S, const FacesRef& F, WarpDomain d
     for (int k = 0; k < 3; ++k) ++start[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3))) + 1];
   for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v) start[v + 1] += start[v];
   std::vector<int> bucket(static_cast<std::size_t>(3 * F_.rows()));  // 3 * f + k, by smaller vertex
+  std::vector<int> larger(bucket.size());                              // and its larger one
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (Eigen::Index f = 0; f < F_.rows(); ++f)
-    for (int k = 0; k < 3; ++k)
-      bucket[static_cast<std::size_t>(fill[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3)))]++)] =
-          static_cast<int>(3 * f + k);
-  const auto larger = [this](int e) { return std::max(F_(e / 3, e % 3), F_(e / 3, (e % 3 + 1) % 3)); };
+    for (int k = 0; k < 3; ++k) {
+      const int slot = fill[static_cast<std::size_t>(std::min(F_(f, k), F_(f, (k + 1) % 3)))]++;
+      bucket[static_cast<std::size_t>(slot)] = static_cast<int>(3 * f + k);
+      larger[static_cast<std::size_t>(slot)] = std::max(F_(f, k), F_(f, (k + 1) % 3));
+    }
   across_.assign(bucket.size(), -1);
   for (std::size_t v = 0; v < static_cast<std::size_t>(n); ++v)
     for (int i = start[v]; i < start[v + 1]; ++i)
       for (int j = i + 1; j < start[v + 1]; ++j) {
+        if (larger[static_cast<std::size_t>(i)] != larger[static_cast<std::size_t>(j)]) continue;
         const int a = bucket[static_cast<std::size_t>(i)], b = bucket[static_cast<std::size_t>(j)];
-        if (larger(a) != larger(b)) continue;
         across_[static_cast<std::size_t>(a)] = b / 3;
         across_[static_cast<std::size_t>(b)] = a / 3;
       }
