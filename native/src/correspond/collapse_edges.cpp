@@ -8,6 +8,7 @@
 #include <atomic>
 #include <iterator>
 
+#include "detail/int_lists.h"
 #include "detail/orientation.h"
 #include "detail/triangle_angles.h"
 
@@ -40,21 +41,24 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
   const int n = T.vertices();
   const std::size_t m = T.faces.size();
   fixed.resize(static_cast<std::size_t>(n), 0);  // vertices made since it was set are not fixed
-  std::vector<std::vector<int>> stars(static_cast<std::size_t>(n)), rings(static_cast<std::size_t>(n));
-  for (std::size_t f = 0; f < m; ++f)
-    for (int k = 0; k < 3; ++k) {
-      stars[static_cast<std::size_t>(T.faces[f][k])].push_back(static_cast<int>(f));
-      rings[static_cast<std::size_t>(T.faces[f][k])].push_back(T.faces[f][(k + 1) % 3]);
-    }
-  for (std::vector<int>& r : rings) std::sort(r.begin(), r.end());
+  // Per vertex its faces (its star) and its neighbours, sorted; per face the input vertices it holds.
+  const detail::IntLists stars(static_cast<std::size_t>(n), [&](const auto& emit) {
+    for (std::size_t f = 0; f < m; ++f)
+      for (int k = 0; k < 3; ++k) emit(static_cast<std::size_t>(T.faces[f][k]), static_cast<int>(f));
+  });
+  detail::IntLists rings(static_cast<std::size_t>(n), [&](const auto& emit) {
+    for (std::size_t f = 0; f < m; ++f)
+      for (int k = 0; k < 3; ++k) emit(static_cast<std::size_t>(T.faces[f][k]), T.faces[f][(k + 1) % 3]);
+  });
+  for (std::size_t v = 0; v < rings.size(); ++v) std::sort(rings.begin_of(v), rings.end_of(v));
   const auto held_by_faces = [&](const ApproximatedSide& side) {
-    std::vector<std::vector<int>> held(m);
-    for (std::size_t j = 0; j < side.in_T.size(); ++j)
-      if (side.in_T[j] >= 0) held[static_cast<std::size_t>(side.in_T[j])].push_back(static_cast<int>(j));
-    return held;
+    return detail::IntLists(m, [&](const auto& emit) {
+      for (std::size_t j = 0; j < side.in_T.size(); ++j)
+        if (side.in_T[j] >= 0) emit(static_cast<std::size_t>(side.in_T[j]), static_cast<int>(j));
+    });
   };
-  const std::vector<std::vector<int>> held_s = held_by_faces(source), held_t = held_by_faces(target);
-  const auto inside_of = [](const std::vector<int>& faces, const std::vector<std::vector<int>>& held) {
+  const detail::IntLists held_s = held_by_faces(source), held_t = held_by_faces(target);
+  const auto inside_of = [](const detail::IntLists::Range& faces, const detail::IntLists& held) {
     std::vector<int> inside;
     for (const int f : faces) inside.insert(inside.end(), held[f].begin(), held[f].end());
     return inside;
@@ -79,7 +83,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
   for_each_until_cancelled(static_cast<std::size_t>(n), keep_going, [&](std::size_t vi) {
     const int v = static_cast<int>(vi);
     if (!movable(v) || (!candidates.empty() && !candidates[vi])) return;
-    const std::vector<int>& ring = rings[vi];
+    const detail::IntLists::Range ring = rings[vi];
     // Neighbours nearest first, by the longer of the edge's two lifts in units of the tolerance.
     std::vector<std::pair<double, int>> order;
     for (const int u : ring)
@@ -101,7 +105,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
     for (std::size_t k = 0; k < std::min(order.size(), reach.neighbours); ++k) {
       const int u = order[k].second;
       // The link condition: u and v share exactly the two neighbours across their edge.
-      const std::vector<int>& ring_u = rings[static_cast<std::size_t>(u)];
+      const detail::IntLists::Range ring_u = rings[static_cast<std::size_t>(u)];
       std::vector<int> common;
       std::set_intersection(ring.begin(), ring.end(), ring_u.begin(), ring_u.end(), std::back_inserter(common));
       if (common.size() != 2) continue;
@@ -179,7 +183,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       changed_face[f] = 1;
       kept.push_back(f);
     }
-    const auto regroup = [&](const ApproximatedSide& side, const std::vector<std::vector<int>>& held,
+    const auto regroup = [&](const ApproximatedSide& side, const detail::IntLists& held,
                              const std::vector<int>& landed) {
       const std::vector<int> inside = inside_of(stars[static_cast<std::size_t>(c.v)], held);
       for (std::size_t i = 0; i < inside.size(); ++i)

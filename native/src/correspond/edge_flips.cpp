@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "detail/edge_key.h"
+#include "detail/int_lists.h"
 #include "detail/parallel_for.h"
 #include "detail/triangle_angles.h"
 
@@ -118,12 +119,15 @@ int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const Appr
   for (int sweep = 0;; ++sweep) {
     check_cancel(keep_going);
     // Per face, the input vertices it holds and whether it faces against each input.
-    std::vector<std::vector<int>> held[2];
+    const auto held_by_faces = [&](const ApproximatedSide& side) {
+      return detail::IntLists(T.faces.size(), [&](const auto& emit) {
+        for (std::size_t j = 0; j < side.in_T.size(); ++j)
+          if (side.in_T[j] >= 0) emit(static_cast<std::size_t>(side.in_T[j]), static_cast<int>(j));
+      });
+    };
+    const detail::IntLists held[2] = {held_by_faces(source), held_by_faces(target)};
     std::vector<char> against[2];
     for (int s = 0; s < 2; ++s) {
-      held[s].assign(T.faces.size(), {});
-      for (std::size_t j = 0; j < sides[s]->in_T.size(); ++j)
-        if (sides[s]->in_T[j] >= 0) held[s][static_cast<std::size_t>(sides[s]->in_T[j])].push_back(static_cast<int>(j));
       against[s].assign(T.faces.size(), 0);
       for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
         against[s][f] = faces_against(T, sides[s]->E, sides[s]->input, sides[s]->lifted, T.faces[f]);
@@ -159,9 +163,9 @@ int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const Appr
         std::vector<int> inside[2], landed[2];
         bool within = true;
         for (int s = 0; s < 2 && within; ++s) {
-          inside[s] = held[s][static_cast<std::size_t>(q.faces[0])];
-          inside[s].insert(inside[s].end(), held[s][static_cast<std::size_t>(q.faces[1])].begin(),
-                           held[s][static_cast<std::size_t>(q.faces[1])].end());
+          for (const int f : q.faces)
+            inside[s].insert(inside[s].end(), held[s][static_cast<std::size_t>(f)].begin(),
+                             held[s][static_cast<std::size_t>(f)].end());
           error[s] = patch_error(T.sphere, sides[s]->E, sides[s]->input, sides[s]->lifted, new_faces, inside[s],
                                  {{q.w, q.z}}, landed[s]);
           within = error[s] <= sides[s]->tolerance;
