@@ -341,6 +341,13 @@ bool faces_against(const CommonMesh& T, const std::vector<Vec3>& E, const InputM
   return turned.face >= 0 && input.surface().closest_within(centroid, turned.distance, &along).face < 0;
 }
 
+detail::IntLists held_by_faces(std::size_t faces, const std::vector<int>& in_T) {
+  return detail::IntLists(faces, [&](const auto& emit) {
+    for (std::size_t j = 0; j < in_T.size(); ++j)
+      if (in_T[j] >= 0) emit(static_cast<std::size_t>(in_T[j]), static_cast<int>(j));
+  });
+}
+
 void for_blocks_until_cancelled(std::size_t n, const KeepGoing& keep_going, const Block& block) {
   const detail::CancelCheck cancel(keep_going, "correspondence");
   const std::function<void()> poll = [&cancel] { cancel(); };

@@ -15,6 +15,7 @@
 #include "correspond/common_mesh.h"
 #include "correspond/landmark_phase.h"
 #include "correspond/map_walk.h"
+#include "detail/int_lists.h"
 
 namespace meshmorph::correspond {
 
@@ -41,6 +42,9 @@ struct ApproximatedSide {
   std::vector<int>& in_T;
   double tolerance;
 };
+
+// Per face of T (of `faces`), the input vertices in_T puts in it, in their order.
+detail::IntLists held_by_faces(std::size_t faces, const std::vector<int>& in_T);
 
 // Lifts the vertices of T that l does not hold yet through their embedding E (T.a or T.b) onto the
 // input; l.on[i].face, where given, is the face its search starts from.

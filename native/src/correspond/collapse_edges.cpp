@@ -51,13 +51,7 @@ Collapses collapse_edges(CommonMesh& T, const ApproximatedSide& source, const Ap
       for (int k = 0; k < 3; ++k) emit(static_cast<std::size_t>(T.faces[f][k]), T.faces[f][(k + 1) % 3]);
   });
   for (std::size_t v = 0; v < rings.size(); ++v) std::sort(rings.begin_of(v), rings.end_of(v));
-  const auto held_by_faces = [&](const ApproximatedSide& side) {
-    return detail::IntLists(m, [&](const auto& emit) {
-      for (std::size_t j = 0; j < side.in_T.size(); ++j)
-        if (side.in_T[j] >= 0) emit(static_cast<std::size_t>(side.in_T[j]), static_cast<int>(j));
-    });
-  };
-  const detail::IntLists held_s = held_by_faces(source), held_t = held_by_faces(target);
+  const detail::IntLists held_s = held_by_faces(m, source.in_T), held_t = held_by_faces(m, target.in_T);
   const auto inside_of = [](const detail::IntLists::Range& faces, const detail::IntLists& held) {
     std::vector<int> inside;
     for (const int f : faces) inside.insert(inside.end(), held[f].begin(), held[f].end());

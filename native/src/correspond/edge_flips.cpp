@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "detail/edge_key.h"
-#include "detail/int_lists.h"
 #include "detail/parallel_for.h"
 #include "detail/triangle_angles.h"
 
@@ -119,13 +118,8 @@ int flip_faces_against(CommonMesh& T, const ApproximatedSide& source, const Appr
   for (int sweep = 0;; ++sweep) {
     check_cancel(keep_going);
     // Per face, the input vertices it holds and whether it faces against each input.
-    const auto held_by_faces = [&](const ApproximatedSide& side) {
-      return detail::IntLists(T.faces.size(), [&](const auto& emit) {
-        for (std::size_t j = 0; j < side.in_T.size(); ++j)
-          if (side.in_T[j] >= 0) emit(static_cast<std::size_t>(side.in_T[j]), static_cast<int>(j));
-      });
-    };
-    const detail::IntLists held[2] = {held_by_faces(source), held_by_faces(target)};
+    const detail::IntLists held[2] = {held_by_faces(T.faces.size(), source.in_T),
+                                      held_by_faces(T.faces.size(), target.in_T)};
     std::vector<char> against[2];
     for (int s = 0; s < 2; ++s) {
       against[s].assign(T.faces.size(), 0);
