@@ -204,6 +204,34 @@ TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   EXPECT_LT(static_cast<double>(dense_with), 0.6 * static_cast<double>(dense_without));  // 321 -> 93 on 2026-12-17
 }
 
+TEST(CommonTriangulation, CapSplitsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
+  // Camel -> dino again: of the faces still against after the collapses, most are caps on a surface
+  // (an angle over 150 degrees); split at the apex's foot, the collapses then take many away.
+  const std::string data = MESHMORPH_DATA_DIR;
+  const TriangleMesh camel = read_mesh(data + "/camel.off").mesh, dino = read_mesh(data + "/dino.off").mesh;
+  const auto [without, with] =
+      morph_without_and_with(&CommonTriangulationOptions::split_caps_against, camel, dino,
+                             read_pairs(std::string(MESHMORPH_SOURCE_DIR) + "/examples/pairs/camel_dino.json"));
+  expect_certified(with);
+  const ApproximationReport &a = with.report.correspondence->approximation,
+                            &b = without.report.correspondence->approximation;
+  EXPECT_EQ(b.cap_splits, 0);
+  EXPECT_GT(a.cap_splits, 0);
+  EXPECT_LE(a.source_max_error, 0.25);
+  EXPECT_LE(a.max_error_percent, 0.25);
+  EXPECT_LE(with.source.rows(), camel.V.rows() + dino.V.rows());
+  const std::array<Fidelity, 2> f = dense_ends(with, camel, dino), g = dense_ends(without, camel, dino);
+  std::size_t dense_with = 0, dense_without = 0;
+  for (int end = 0; end < 2; ++end) {
+    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
+    dense_with += f[end].facing_against;
+    dense_without += g[end].facing_against;
+  }
+  std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the cap splits, "
+            << dense_with << " with them\n";
+  EXPECT_LT(static_cast<double>(dense_with), 0.9 * static_cast<double>(dense_without));
+}
+
 // A twist about the mesh's longest box axis (up to 20 degrees at its ends) and a bend across it (10 %
 // of the half length at the ends): nearly an isometry, with an exact inverse (the axis coordinate stays).
 struct TwistAndBend {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <atomic>
 #include <limits>
+#include <tuple>
 
 #include "correspond/collapse_edges.h"
 #include "correspond/edge_flips.h"
@@ -142,11 +143,16 @@ Vec3 domain_point(bool onto_unit, const Vec3& p, const Vec3& q, const Vec3& r, c
 // Splits T where face f is furthest from the input: at that input vertex (inside the face), or at that
 // crossing (on its edge), in both embeddings at the same barycentric point, so the lifted face passes
 // through the input there. A point close to an edge goes onto the edge (no sliver beside it), and
-// points close to a corner are left to bisection. Returns false where it made no split (and the
-// exact test refused the new faces, or the point was at a corner).
-template <typename TouchEdge, typename Added>
+// points close to a corner are left to bisection. A split on an edge is made only where
+// accept(u, v, a, b) holds too. Returns false where it made no split (and the exact test refused the
+// new faces, or the point was at a corner).
+struct AnySplit {
+  bool operator()(int, int, const Vec3&, const Vec3&) const { return true; }
+};
+
+template <typename TouchEdge, typename Added, typename Accept = AnySplit>
 bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPoint& worst, const TouchEdge& touch_edge,
-                           std::vector<char>& touched, const Added& added) {
+                           std::vector<char>& touched, const Added& added, const Accept& accept = {}) {
   constexpr double kNearEdge = 0.15, kNearCorner = 0.15, kBesideCrossing = 1e-4;
   const Face face = T.faces[f];
   int u = worst.u, v = worst.v;
@@ -183,11 +189,33 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   const Vec3 w(1 - mu, mu, 0);
   const Vec3 a = domain_point(T.sphere || rim_edge, T.a[u], T.a[v], T.a[u], w);
   const Vec3 b = domain_point(T.sphere || rim_edge, T.b[u], T.b[v], T.b[u], w);
-  if (!split_keeps_positive(T, edges, u, v, a, b) || split_next_to_a_corner(T, edges, u, v, a, b)) return false;
+  if (!split_keeps_positive(T, edges, u, v, a, b) || split_next_to_a_corner(T, edges, u, v, a, b) || !accept(u, v, a, b))
+    return false;
   touch_edge(u, v);
   split_edge_at(T, edges, u, v, a, b);
   added(u);
   return true;
+}
+
+// Where `face`, lifted, is a cap (an angle over 150 degrees: its apex nearly on the opposite edge),
+// the split that takes it apart: on that edge, at the apex's foot (kind kNone where it is no cap).
+WorstPoint cap_split(const Face& face, const Lifting& l) {
+  const double kCapAngle = 150 * M_PI / 180;
+  WorstPoint split;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& apex = l.x[face[k]];
+    const Vec3 &p = l.x[face[(k + 1) % 3]], &q = l.x[face[(k + 2) % 3]];
+    const Vec3 a = p - apex, b = q - apex;
+    const double na = a.norm(), nb = b.norm(), length2 = (q - p).squaredNorm();
+    if (!(na > 0 && nb > 0 && length2 > 0) || std::acos(std::clamp(a.dot(b) / (na * nb), -1.0, 1.0)) < kCapAngle)
+      continue;
+    split.kind = WorstPoint::kOnEdge;
+    split.u = face[(k + 1) % 3];
+    split.v = face[(k + 2) % 3];
+    split.mu = (apex - p).dot(q - p) / length2;
+    split.error = 1;
+  }
+  return split;
 }
 
 double mean_edge_length(const InputMap& input) {
@@ -650,11 +678,12 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // for the report's bound.
   const auto collapse_against = [&] {
     std::vector<char> changed(T.faces.size(), 0);
-    // As the last round measured them; after each sweep only the faces that changed are measured again.
-    std::vector<char> against(T.faces.size(), 0);
-    for (std::size_t f = 0; f < T.faces.size(); ++f) against[f] = against_s[f] || against_t[f];
+    // against_s and against_t as the last round (or split) measured them, carried to the faces' new
+    // numbers after each sweep, and measured again on the faces that changed.
     for (int sweep = 0; sweep < kAgainstSweeps; ++sweep) {
       check();
+      std::vector<char> against(T.faces.size(), 0);
+      for (std::size_t f = 0; f < T.faces.size(); ++f) against[f] = against_s[f] || against_t[f];
       const std::vector<char> corners = corners_of(T, against);
       if (std::find(corners.begin(), corners.end(), 1) == corners.end()) break;
       AreaBudget budget = area_budget();
@@ -665,18 +694,22 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       report.edge_collapses += c.count;
       report.against_collapses += c.count;
       for (int& v : renumbered) v = v >= 0 ? c.vertex_map[static_cast<std::size_t>(v)] : -1;
-      std::vector<char> moved(c.changed), still(c.changed.size(), 0);
+      std::vector<char> moved(c.changed), still_s(c.changed.size(), 0), still_t(c.changed.size(), 0);
       for (std::size_t f = 0; f < c.face_map.size(); ++f)
         if (c.face_map[f] >= 0) {
-          moved[static_cast<std::size_t>(c.face_map[f])] |= changed[f];
-          still[static_cast<std::size_t>(c.face_map[f])] = against[f];
+          const auto g = static_cast<std::size_t>(c.face_map[f]);
+          moved[g] |= changed[f];
+          still_s[g] = against_s[f];
+          still_t[g] = against_t[f];
         }
       changed.swap(moved);
       for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
-        if (c.changed[f])
-          still[f] = faces_against(T, T.a, source, on_source, T.faces[f]) || faces_against(T, T.b, target, on_target, T.faces[f]);
+        if (!c.changed[f]) return;
+        still_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
+        still_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
       });
-      against.swap(still);
+      against_s.swap(still_s);
+      against_t.swap(still_t);
     }
     if (std::find(changed.begin(), changed.end(), 1) == changed.end()) return;
     report.sampled_edges += face_errors(T, T.a, source, on_source, changed, source_in_T, source_vertex_error, ws, keep_going);
@@ -687,7 +720,104 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
       }
   };
-  if (converged && options.collapse_against) collapse_against();
+  // Caps facing against an input (one angle over 150 degrees on that surface; on camel -> dino 42 of
+  // the 93 faces against after the collapses) are split on their long edge at the apex's foot, where
+  // both embeddings allow, within the vertex bound; the two faces beside the apex are then slivers the
+  // collapses of faces facing against can take away. The split faces are measured again (bound, in_T,
+  // facing). Returns whether it split any.
+  const int cap_vertex_bound = std::min<int>(max_vertices, static_cast<int>(source.V().rows() + target.V().rows()));
+  const auto split_caps = [&] {
+    EdgeFaces edges(T.faces);
+    const std::size_t m = T.faces.size();
+    std::vector<char> touched(m, 0);
+    // Each new vertex is lifted at once: the test of the next split appends its own after it.
+    const auto lift_last = [&](int u) {
+      for (auto [l, input, E] : {std::tuple<Lifting*, const InputMap*, const std::vector<Vec3>*>{&on_source, &source, &T.a},
+                                 {&on_target, &target, &T.b}}) {
+        l->on.push_back(input->locate(E->back(), l->on[static_cast<std::size_t>(u)].face));
+        l->x.push_back(input->lift(l->on.back()));
+      }
+    };
+    const auto touch_edge = [&](int u, int v) {
+      for (const int g : edges.of(u, v))
+        if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[g] = 1;
+    };
+    // A split is made where both shapes stay within their tolerances: the new vertex, lifted for the
+    // test, and its four faces (two on the rim) over the input vertices the two faces held and the
+    // crossings of its edges (patch_error).
+    const detail::IntLists held_s = held_by_faces(m, source_in_T), held_t = held_by_faces(m, target_in_T);
+    const auto within_tolerance = [&](int u, int v, const Vec3& a, const Vec3& b) {
+      const int x = T.vertices();
+      std::vector<Face> faces;
+      std::vector<std::pair<int, int>> new_edges = {{x, u}, {x, v}};
+      std::vector<int> inside_s, inside_t;
+      for (const int g : edges.of(u, v)) {
+        if (g < 0) continue;
+        // A face made or changed by a split before in this pass: what it holds is not known yet.
+        if (static_cast<std::size_t>(g) >= m || touched[static_cast<std::size_t>(g)]) return false;
+        const Face& face = T.faces[static_cast<std::size_t>(g)];
+        int k = 0;
+        while (!((face[k] == u && face[(k + 1) % 3] == v) || (face[k] == v && face[(k + 1) % 3] == u))) ++k;
+        const int p = face[k], q = face[(k + 1) % 3], w = face[(k + 2) % 3];
+        faces.push_back({p, x, w});
+        faces.push_back({x, q, w});
+        new_edges.emplace_back(x, w);
+        inside_s.insert(inside_s.end(), held_s[static_cast<std::size_t>(g)].begin(), held_s[static_cast<std::size_t>(g)].end());
+        inside_t.insert(inside_t.end(), held_t[static_cast<std::size_t>(g)].begin(), held_t[static_cast<std::size_t>(g)].end());
+      }
+      // The vertex for the test only: appended, measured, taken away.
+      T.a.push_back(a);
+      T.b.push_back(b);
+      lift_last(u);
+      std::vector<int> landed;
+      const bool within =
+          patch_error(T.sphere, T.a, source, on_source, faces, inside_s, new_edges, landed) <= source_tolerance &&
+          patch_error(T.sphere, T.b, target, on_target, faces, inside_t, new_edges, landed) <= target_tolerance;
+      for (Lifting* l : {&on_source, &on_target}) {
+        l->on.pop_back();
+        l->x.pop_back();
+      }
+      T.a.pop_back();
+      T.b.pop_back();
+      return within;
+    };
+    int made = 0;
+    for (std::size_t f = 0; f < m && T.vertices() < cap_vertex_bound; ++f) {
+      if (!(against_s[f] || against_t[f]) || touched[f]) continue;
+      const WorstPoint cap = cap_split(T.faces[f], against_s[f] ? on_source : on_target);
+      if (cap.kind != WorstPoint::kNone &&
+          insert_at_worst_point(T, edges, static_cast<int>(f), cap, touch_edge, touched, lift_last, within_tolerance))
+        ++made;
+    }
+    if (made == 0) return false;
+    report.cap_splits += made;
+    check();
+    std::vector<char> dirty(T.faces.size(), 1);  // the new faces, and those split
+    std::copy(touched.begin(), touched.end(), dirty.begin());
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, source_vertex_error, ws, keep_going);
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, target_vertex_error, wt, keep_going);
+    against_s.resize(T.faces.size(), 0);
+    against_t.resize(T.faces.size(), 0);
+    for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
+      if (!dirty[f]) return;
+      against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
+      against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
+    });
+    for (std::size_t f = 0; f < T.faces.size(); ++f)
+      if (dirty[f]) {
+        report.source_max_error = std::max(report.source_max_error, ws[f].error);
+        report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
+      }
+    return true;
+  };
+  // Splits of caps and collapses of faces facing against, in turn: on the 11 example sets faces
+  // against 360 -> 309 with one round of each, 287 with two, 279 with three.
+  constexpr int kCapRounds = 3;
+  for (int round = 0; converged && round < (options.split_caps ? kCapRounds : 1); ++round) {
+    const bool split = options.split_caps && split_caps();
+    if (round > 0 && !split) break;
+    if (options.collapse_against) collapse_against();
+  }
   if (converged && options.flip_faces_against) {
     double largest[2] = {report.source_max_error, report.max_error_percent};
     std::size_t against[2] = {0, 0};

@@ -88,6 +88,7 @@ struct RefineOptions {
   // At the end, flip the edges of faces that face against an input where fewer then do (edge_flips.h).
   // Before those flips, collapse corners of faces that face against an input (collapse_edges.h).
   bool collapse_against = true;
+  bool split_caps = true;  // split caps facing against an input at the end, before those collapses
   bool flip_faces_against = true;
   // Then, while the shapes' mean distance from their inputs is over this share of the tolerance, the
   // faces holding most of it are split, up to 0.95 times both inputs' vertex count together. Issue 11

@@ -120,6 +120,7 @@ nlohmann::json to_json(const CommonTriangulationReport& r) {
             {"point_insertions", a.point_insertions},
             {"edge_collapses", a.edge_collapses},
             {"against_collapses", a.against_collapses},
+            {"cap_splits", a.cap_splits},
             {"mean_rounds", a.mean_rounds},
             {"source_max_error_percent", a.source_max_error},
             {"target_max_error_percent", a.max_error_percent},
@@ -149,6 +150,7 @@ correspond::RefineOptions refine_options(const CommonTriangulationOptions& optio
   r.flips = options.flips;
   r.flip_faces_against = options.flip_faces_against;
   r.collapse_against = options.collapse_faces_against;
+  r.split_caps = options.split_caps_against;
   r.mean_share = options.mean_share;
   r.fixed.assign(static_cast<std::size_t>(vertices), 0);
   for (const Landmark& l : landmarks) r.fixed[static_cast<std::size_t>(l.vertex)] = 1;

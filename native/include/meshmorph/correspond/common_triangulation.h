@@ -31,6 +31,7 @@ struct ApproximationReport {
   int rounds = 0;
   int edge_splits = 0;
   int point_insertions = 0;              // splits at a face's worst point (an input vertex or crossing)
+  int cap_splits = 0;                    // caps facing against an input split at their apex's foot, at the end
   int edge_flips = 0;
   int refused_splits = 0;                // midpoint splits that rounding would have folded, not made
   int edge_collapses = 0;                // vertices both shapes could do without (collapse_edges.h)
@@ -75,6 +76,9 @@ struct CommonTriangulationOptions {
   // Before those flips, collapse corners of faces that face against an input where every collapse
   // rule holds (false: to compare).
   bool collapse_faces_against = true;
+  // Before and between those collapses, split caps facing against an input (an angle over 150 degrees
+  // on that surface) on their long edge at the apex's foot (false: to compare).
+  bool split_caps_against = true;
   // After the collapses, split the faces holding most of the shapes' mean distance from their inputs
   // until its estimate is this share of the tolerance (0: none; see RefineOptions::mean_share).
   double mean_share = 0.16;
