@@ -177,6 +177,22 @@ TEST(CommonTriangulation, FlipsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTol
   }
 }
 
+// Both ends of `with` within 0.26 % densely, and fewer faces facing against than `without` there
+// (both ends together, under `share` of them).
+void expect_fewer_facing_against(const MorphResult& with, const MorphResult& without, const TriangleMesh& source,
+                                 const TriangleMesh& target, double share, const std::string& step) {
+  const std::array<Fidelity, 2> f = dense_ends(with, source, target), g = dense_ends(without, source, target);
+  std::size_t dense_with = 0, dense_without = 0;
+  for (int end = 0; end < 2; ++end) {
+    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
+    dense_with += f[end].facing_against;
+    dense_without += g[end].facing_against;
+  }
+  std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without " << step
+            << ", " << dense_with << " with them\n";
+  EXPECT_LT(static_cast<double>(dense_with), share * static_cast<double>(dense_without));
+}
+
 TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
   // Camel -> dino (examples/pairs): most faces facing against at the end are caps on a surface (three
   // corners nearly on a line), and a collapse of one of their corners takes many away.
@@ -192,16 +208,7 @@ TEST(CommonTriangulation, CollapsesAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   EXPECT_GT(a.against_collapses, 0);
   EXPECT_LE(a.source_max_error, 0.25);
   EXPECT_LE(a.max_error_percent, 0.25);
-  const std::array<Fidelity, 2> f = dense_ends(with, camel, dino), g = dense_ends(without, camel, dino);
-  std::size_t dense_with = 0, dense_without = 0;
-  for (int end = 0; end < 2; ++end) {
-    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
-    dense_with += f[end].facing_against;
-    dense_without += g[end].facing_against;
-  }
-  std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the collapses, "
-            << dense_with << " with them\n";
-  EXPECT_LT(static_cast<double>(dense_with), 0.6 * static_cast<double>(dense_without));  // 321 -> 93 on 2026-12-17
+  expect_fewer_facing_against(with, without, camel, dino, 0.6, "the collapses");  // 321 -> 93 on 2026-12-17
 }
 
 TEST(CommonTriangulation, CapSplitsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTheTolerance) {
@@ -220,16 +227,7 @@ TEST(CommonTriangulation, CapSplitsAtTheEndLeaveFewerFacesFacingAgainstAndKeepTh
   EXPECT_LE(a.source_max_error, 0.25);
   EXPECT_LE(a.max_error_percent, 0.25);
   EXPECT_LE(with.source.rows(), camel.V.rows() + dino.V.rows());
-  const std::array<Fidelity, 2> f = dense_ends(with, camel, dino), g = dense_ends(without, camel, dino);
-  std::size_t dense_with = 0, dense_without = 0;
-  for (int end = 0; end < 2; ++end) {
-    EXPECT_LE(f[end].hausdorff_percent, 0.26) << end;
-    dense_with += f[end].facing_against;
-    dense_without += g[end].facing_against;
-  }
-  std::cout << "faces facing against, measured densely at both ends: " << dense_without << " without the cap splits, "
-            << dense_with << " with them\n";
-  EXPECT_LT(static_cast<double>(dense_with), 0.9 * static_cast<double>(dense_without));
+  expect_fewer_facing_against(with, without, camel, dino, 0.9, "the cap splits");  // 93 -> 73 on 2026-12-17
 }
 
 // A twist about the mesh's longest box axis (up to 20 degrees at its ends) and a bend across it (10 %

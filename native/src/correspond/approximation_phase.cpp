@@ -197,6 +197,12 @@ bool insert_at_worst_point(CommonMesh& T, EdgeFaces& edges, int f, const WorstPo
   return true;
 }
 
+// Marks the faces beside edge (u, v) that `touched` covers (faces made after it was sized are new).
+void touch_faces_of(const EdgeFaces& edges, int u, int v, std::vector<char>& touched) {
+  for (const int g : edges.of(u, v))
+    if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[static_cast<std::size_t>(g)] = 1;
+}
+
 // Where `face`, lifted, is a cap (an angle over 150 degrees: its apex nearly on the opposite edge),
 // the split that takes it apart: on that edge, at the apex's foot (kind kNone where it is no cap).
 WorstPoint cap_split(const Face& face, const Lifting& l) {
@@ -472,6 +478,29 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
   // Asked between the steps of a round too: at 150,000 vertices each step takes up to a few tenths of
   // a second, a round more than a second.
   const auto check = [&keep_going] { check_cancel(keep_going); };
+  // The faces marked dirty measured again on both sides: their bound and worst points, where the
+  // input vertices in them lie now (in_T), and whether they face against each input.
+  const auto measure = [&](const std::vector<char>& dirty) {
+    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, source_vertex_error, ws, keep_going);
+    check();
+    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, target_vertex_error, wt, keep_going);
+    check();
+    against_s.resize(T.faces.size(), 0);
+    against_t.resize(T.faces.size(), 0);
+    for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
+      if (!dirty[f]) return;
+      against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
+      against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
+    });
+  };
+  // The report's bound raised to the marked faces' errors (faces changed at the end).
+  const auto raise_bound = [&](const std::vector<char>& changed) {
+    for (std::size_t f = 0; f < T.faces.size(); ++f)
+      if (changed[f]) {
+        report.source_max_error = std::max(report.source_max_error, ws[f].error);
+        report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
+      }
+  };
   for (;;) {
     check();
     lift(T, T.a, source, on_source, keep_going);
@@ -491,17 +520,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     check();
     std::vector<char> dirty(T.faces.size(), 1);
     for (std::size_t f = 0; f < before.size(); ++f) dirty[f] = before[f] != T.faces[f];
-    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, source_vertex_error, ws, keep_going);
-    check();
-    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, target_vertex_error, wt, keep_going);
-    check();
-    against_s.resize(T.faces.size(), 0);
-    against_t.resize(T.faces.size(), 0);
-    for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
-      if (!dirty[f]) return;
-      against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
-      against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
-    });
+    measure(dirty);
     before = T.faces;
     check();
     // Faces over, worst first (by the larger of their two errors in units of the tolerance).
@@ -625,10 +644,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
       on_source.on.push_back({on_source.on[u].face, Vec3::Zero()});
       on_target.on.push_back({on_target.on[u].face, Vec3::Zero()});
     };
-    const auto touch_edge = [&](int u, int v) {
-      for (const int g : edges.of(u, v))
-        if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[g] = 1;  // new faces are not in `over`
-    };
+    const auto touch_edge = [&](int u, int v) { touch_faces_of(edges, u, v, touched); };  // new faces are not in `over`
     std::size_t done = 0;
     for (const auto& [ratio, f] : over) {
       if (T.vertices() >= (for_the_mean ? mean_vertex_cap : max_vertices)) break;
@@ -714,11 +730,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     if (std::find(changed.begin(), changed.end(), 1) == changed.end()) return;
     report.sampled_edges += face_errors(T, T.a, source, on_source, changed, source_in_T, source_vertex_error, ws, keep_going);
     report.sampled_edges += face_errors(T, T.b, target, on_target, changed, target_in_T, target_vertex_error, wt, keep_going);
-    for (std::size_t f = 0; f < T.faces.size(); ++f)
-      if (changed[f]) {
-        report.source_max_error = std::max(report.source_max_error, ws[f].error);
-        report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
-      }
+    raise_bound(changed);
   };
   // Caps facing against an input (one angle over 150 degrees on that surface; on camel -> dino 42 of
   // the 93 faces against after the collapses) are split on their long edge at the apex's foot, where
@@ -738,10 +750,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         l->x.push_back(input->lift(l->on.back()));
       }
     };
-    const auto touch_edge = [&](int u, int v) {
-      for (const int g : edges.of(u, v))
-        if (g >= 0 && static_cast<std::size_t>(g) < touched.size()) touched[g] = 1;
-    };
+    const auto touch_edge = [&](int u, int v) { touch_faces_of(edges, u, v, touched); };
     // A split is made where both shapes stay within their tolerances: the new vertex, lifted for the
     // test, and its four faces (two on the rim) over the input vertices the two faces held and the
     // crossings of its edges (patch_error).
@@ -755,10 +764,7 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
         if (g < 0) continue;
         // A face made or changed by a split before in this pass: what it holds is not known yet.
         if (static_cast<std::size_t>(g) >= m || touched[static_cast<std::size_t>(g)]) return false;
-        const Face& face = T.faces[static_cast<std::size_t>(g)];
-        int k = 0;
-        while (!((face[k] == u && face[(k + 1) % 3] == v) || (face[k] == v && face[(k + 1) % 3] == u))) ++k;
-        const int p = face[k], q = face[(k + 1) % 3], w = face[(k + 2) % 3];
+        const auto [p, q, w] = corners_around_edge(T.faces[static_cast<std::size_t>(g)], u, v);
         faces.push_back({p, x, w});
         faces.push_back({x, q, w});
         new_edges.emplace_back(x, w);
@@ -794,20 +800,8 @@ ApproximationReport refine_onto_both(CommonMesh& T, const InputMap& source, cons
     check();
     std::vector<char> dirty(T.faces.size(), 1);  // the new faces, and those split
     std::copy(touched.begin(), touched.end(), dirty.begin());
-    report.sampled_edges += face_errors(T, T.a, source, on_source, dirty, source_in_T, source_vertex_error, ws, keep_going);
-    report.sampled_edges += face_errors(T, T.b, target, on_target, dirty, target_in_T, target_vertex_error, wt, keep_going);
-    against_s.resize(T.faces.size(), 0);
-    against_t.resize(T.faces.size(), 0);
-    for_each_until_cancelled(T.faces.size(), keep_going, [&](std::size_t f) {
-      if (!dirty[f]) return;
-      against_s[f] = faces_against(T, T.a, source, on_source, T.faces[f]);
-      against_t[f] = faces_against(T, T.b, target, on_target, T.faces[f]);
-    });
-    for (std::size_t f = 0; f < T.faces.size(); ++f)
-      if (dirty[f]) {
-        report.source_max_error = std::max(report.source_max_error, ws[f].error);
-        report.max_error_percent = std::max(report.max_error_percent, wt[f].error);
-      }
+    measure(dirty);
+    raise_bound(dirty);
     return true;
   };
   // Splits of caps and collapses of faces facing against, in turn: on the 11 example sets faces

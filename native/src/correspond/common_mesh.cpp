@@ -139,6 +139,12 @@ int split_face_at(CommonMesh& T, EdgeFaces& edges, int f, const Vec3& a, const V
   return m;
 }
 
+std::array<int, 3> corners_around_edge(const Face& face, int u, int v) {
+  int k = 0;
+  while (!((face[k] == u && face[(k + 1) % 3] == v) || (face[k] == v && face[(k + 1) % 3] == u))) ++k;
+  return {face[k], face[(k + 1) % 3], face[(k + 2) % 3]};
+}
+
 int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_pos, const Vec3& b_pos) {
   const std::array<int, 2> sides = edges.of(u, v);
   const bool rim_edge = !T.sphere && (sides[0] < 0 || sides[1] < 0);
@@ -149,9 +155,7 @@ int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a_p
   for (const int f : sides) {
     if (f < 0) continue;
     Face& face = T.faces[f];
-    int k = 0;  // the corner where the edge starts, in this face's own direction
-    while (!((face[k] == u && face[(k + 1) % 3] == v) || (face[k] == v && face[(k + 1) % 3] == u))) ++k;
-    const int p = face[k], q = face[(k + 1) % 3], w = face[(k + 2) % 3];
+    const auto [p, q, w] = corners_around_edge(face, u, v);
     const int g = static_cast<int>(T.faces.size());
     face = {p, m, w};
     T.faces.push_back({m, q, w});

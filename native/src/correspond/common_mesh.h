@@ -67,6 +67,10 @@ bool face_split_keeps_positive(const CommonMesh& T, int f, const Vec3& a, const 
 // @return the new vertex; the faces split keep their index for the half at u, the half at v is new
 int split_edge(CommonMesh& T, EdgeFaces& edges, int u, int v);
 
+// The corners of `face`, which has edge (u, v) either way round: {p, q, w}, with p -> q that edge in
+// the face's own direction and w the corner across it.
+std::array<int, 3> corners_around_edge(const Face& face, int u, int v);
+
 // The same at a given point of the edge, with the new vertex's positions given: for inserting a point
 // that lies on an edge. The caller checks the orientations.
 int split_edge_at(CommonMesh& T, EdgeFaces& edges, int u, int v, const Vec3& a, const Vec3& b);
